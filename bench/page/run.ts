@@ -1,7 +1,8 @@
 /**
  * `npm run bench:page` — the page's frame budget in headless Chromium (figures, not pass/fail).
  *
- * Builds the app (vite build → dist-bench-page/), serves it on 127.0.0.1:4299, launches the same
+ * Builds the app (vite build → dist-bench-page/), serves it on 127.0.0.1:4299 (--port N: N, and the
+ * --before build on N − 1), launches the same
  * Chromium with the same args as playwright.config.ts, and measures:
  *  - cold load: time until the map (land) is first drawn, first interactive time (no long task for
  *    5 s after it, as Lighthouse's TTI), and the start-up long tasks (count, total, longest);
@@ -15,7 +16,7 @@
  *    tasks, incl. style, layout and paint; Layout+RecalcStyle separately) divided by frames,
  *    JSHeapUsedSize at the end of the window, and the achieved time scale (simulated s per wall s).
  *
- * Options: --json (JSON on stdout), --before-only (measure only the --before folder), --ships 1,10 --scales 10 (subset), --wall S (default 4),
+ * Options: --json (JSON on stdout), --port N (see above), --before-only (measure only the --before folder), --ships 1,10 --scales 10 (subset), --wall S (default 4),
  * --before DIR (also measure a prebuilt app folder, e.g. main built into dist-before/, side by
  * side in the same run, case by case), --no-build, --profile (CPU profile and allocation sampling
  * per case: top functions printed, .cpuprofile files under bench-results/page/),
@@ -56,6 +57,8 @@ const PROFILE = flag('--profile');
 const LONG = flag('--long');
 const LONG_HOURS = Number(opt('--long') ?? 6);
 const LONG_SHIPS = Number(opt('--long-ships') ?? 10);
+/** The measured build's port; a --before build is served on the port below it. */
+const PORT = Number(opt('--port') ?? 4299);
 const ROOT = resolve(import.meta.dirname, '../..');
 const OUT_DIR = join(ROOT, 'bench-results/page');
 const log = (s: string) => process.stderr.write(s + '\n');
@@ -69,7 +72,7 @@ interface Build {
 async function main(): Promise<void> {
   mkdirSync(OUT_DIR, { recursive: true });
   const builds: Build[] = [];
-  if (opt('--before')) builds.push({ label: 'before', dir: resolve(opt('--before')!), port: 4298 });
+  if (opt('--before')) builds.push({ label: 'before', dir: resolve(opt('--before')!), port: PORT - 1 });
   const dist = join(ROOT, 'dist-bench-page');
   const measureThis = !flag('--before-only');
   if (measureThis && !flag('--no-build')) {
@@ -79,7 +82,7 @@ async function main(): Promise<void> {
       stdio: ['ignore', 'ignore', 'inherit'],
     });
   }
-  if (measureThis) builds.push({ label: builds.length ? 'after' : 'this', dir: dist, port: 4299 });
+  if (measureThis) builds.push({ label: builds.length ? 'after' : 'this', dir: dist, port: PORT });
   const servers = await Promise.all(builds.map((b) => serveDir(b.dir, b.port)));
   const launch = config.use?.launchOptions ?? {};
   const browser = await chromium.launch({ executablePath: launch.executablePath, args: launch.args });
