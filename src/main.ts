@@ -35,6 +35,7 @@ import { mountFleetList } from './ui/fleetList';
 import { mountTrialPanel } from './ui/trialPanel';
 import { mountTrafficView } from './app/trafficView';
 import { clickedStartOnLand } from './app/startOnLand';
+import { fileShipsInRun, uncheckedLoad, undoTarget, type UncheckedLoad } from './app/lateLandCheck';
 import { mountTrafficPanels } from './ui/trafficPanels';
 import { isOwnShip } from './sim/snapshotAccess';
 import type { WorldSnapshot } from './sim/ship';
@@ -217,7 +218,7 @@ const toolbar = mountToolbar($('toolbar'), {
         const before = { texts: form.texts(), scenario: loadedScenario, state: controller.beforeLoad() };
         // showInForm refuses (throws) before it changes anything: then nothing was changed indeed.
         showInForm(form, s);
-        if (controller.state !== 'idle') keepForUndo('Load scenario');
+        const earlierRun = controller.state !== 'idle' ? keepForUndo('Load scenario') : null;
         controller.useScenario(s);
         loadedScenario = s;
         // The file's command at t = 0, through the command path (the field shows it back).
@@ -225,23 +226,13 @@ const toolbar = mountToolbar($('toolbar'), {
         const later = s.ships[0].rudderCommands.filter((c) => c.atS > 0).length;
         const loaded = `Loaded "${s.name ?? file.name}": ${s.ships.length} ship(s)${later ? `, ship 1's ${later} later rudder command(s) replay` : ''}. Press Start.`;
         notify(onLand === null ? `${loaded} ${LAND_UNCHECKED}` : loaded);
-        if (landLater)
-          void trafficView.startsOnLand(s.ships).then((issues) => {
-            if (issues === null) return notify(`${loaded} ${LAND_UNCHECKED}`);
-            if (!issues.length) {
-              // Its traffic, generated before the coastline came, again on water: the CLI's ships.
-              if (s.traffic && loadedScenario === s && controller.state === 'idle') controller.useScenario(s);
-              return;
-            }
-            const why = issues.join('; ');
-            if (loadedScenario !== s || controller.state !== 'idle')
-              return notify(`${file.name}: ${why} (found once the coastline was ready).`, 'error');
-            undoLoad(before);
-            notify(
-              `${file.name} was not loaded — ${why}. Found once the coastline was ready: the load is undone. Nothing was changed.`,
-              'error',
-            );
-          });
+        if (landLater) {
+          const pending = uncheckedLoad(before, earlierRun, lastUncheckedLoad);
+          lastUncheckedLoad = pending;
+          void trafficView
+            .startsOnLand(s.ships)
+            .then((issues) => landAnswered(s, file.name, loaded, pending, issues));
+        }
       } catch (e) {
         const msg = e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message;
         notify(`${file.name} was not loaded — ${msg}. Nothing was changed.`, 'error');
@@ -252,15 +243,62 @@ const toolbar = mountToolbar($('toolbar'), {
 
 const undo = mountUndoBar(errorBanner);
 
+/** The newest load applied before the coastline index was ready (lateLandCheck.ts), or null. */
+let lastUncheckedLoad: UncheckedLoad<BeforeLoad> | null = null;
+
+/**
+ * The coastline's answer for a file loaded before the index was ready (page = CLI): a start on
+ * land undoes the load — also when Start was pressed meanwhile: the run started from the file
+ * (it has one of the file's ships at the refused start) is stopped, as the CLI would never have
+ * run it, and the run the load had replaced is one Undo away again. Back to what was there before.
+ */
+async function landAnswered(
+  s: Scenario,
+  fileName: string,
+  loaded: string,
+  pending: UncheckedLoad<BeforeLoad>,
+  issues: string[] | null,
+): Promise<void> {
+  pending.answered = true;
+  if (issues === null) return notify(`${loaded} ${LAND_UNCHECKED}`);
+  if (!issues.length) {
+    // Its traffic, generated before the coastline came, again on water: the CLI's ships.
+    if (s.traffic && loadedScenario === s && controller.state === 'idle') controller.useScenario(s);
+    return;
+  }
+  pending.onLand = true;
+  const why = issues.join('; ');
+  if (loadedScenario !== s)
+    return notify(`${fileName}: ${why} (found once the coastline was ready).`, 'error');
+  const runShips = fileShipsInRun(s.ships, controller.runShips ?? []);
+  const runOnLand = runShips.length > 0 && ((await trafficView.startsOnLand(runShips)) ?? []).length > 0;
+  if (loadedScenario !== s) return; // another file came in meanwhile: that one is what the page shows
+  const target = undoTarget(pending);
+  if (runOnLand) {
+    controller.reset();
+    clearSavedRun(localStorage);
+  }
+  undoLoad(target.before);
+  if (runOnLand) target.earlierRun?.();
+  const stopped = runOnLand
+    ? `the run started from it is stopped and the load is undone${target.earlierRun ? ' (Undo brings back the run it replaced)' : ''}`
+    : 'the load is undone';
+  notify(
+    `${fileName} was not loaded — ${why}. Found once the coastline was ready: ${stopped}. Nothing was changed.`,
+    'error',
+  );
+}
+
 /** Said when a start could not be checked against the coastline (it did not load, or its worker died). */
 const LAND_UNCHECKED = 'Starts on land were not checked: the coastline is not available.';
 
 /** Puts the form and the loaded file back as they were before a load (a start on land found late). */
-function undoLoad(before: {
+interface BeforeLoad {
   texts: Record<string, string>;
   scenario: Scenario | null;
   state: LoadedState;
-}): void {
+}
+function undoLoad(before: BeforeLoad): void {
   form.setStepS(before.scenario?.dtS ?? DEFAULT_DT_S);
   form.restoreTexts(before.texts);
   controller.restoreLoaded(before.state);
@@ -300,19 +338,25 @@ function invalidInputsMessage(): string {
   return p ? `Correct the marked fields first: ${p}` : INVALID_INPUTS_MESSAGE;
 }
 
-/** Ends the run (Reset, or a file loaded over it) but keeps it one Undo away. */
-function keepForUndo(what: string): void {
+/**
+ * Ends the run (Reset, or a file loaded over it) but keeps it one Undo away; returns what shows
+ * that Undo again (a load undone later puts it back on offer), or null when there was no run.
+ */
+function keepForUndo(what: string): (() => void) | null {
   const rec = controller.recorded();
   const checkpoint = controller.checkpoint() ?? undefined;
   controller.reset();
   clearSavedRun(localStorage);
-  if (!rec) return;
+  if (!rec) return null;
   const tS = (rec.stepCount * rec.scenario.dtS).toFixed(1);
-  undo.show(`${what}: your run at t = ${tS} s is kept.`, () => {
-    controller.startScenario(rec.scenario, rec.stepCount, true, checkpoint);
-    showRestoredRoute();
-    notify(`Your run is back at t = ${tS} s, paused. Press Resume to go on.`);
-  });
+  const offer = () =>
+    undo.show(`${what}: your run at t = ${tS} s is kept.`, () => {
+      controller.startScenario(rec.scenario, rec.stepCount, true, checkpoint);
+      showRestoredRoute();
+      notify(`Your run is back at t = ${tS} s, paused. Press Resume to go on.`);
+    });
+  offer();
+  return offer;
 }
 
 fleet.onRemove((i) => controller.queue.remove(i));

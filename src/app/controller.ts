@@ -168,6 +168,11 @@ export class Controller implements SimCommands {
     return this.world;
   }
 
+  /** The ships of the run going now (null when idle), read-only: a late start-on-land check reads them. */
+  get runShips(): readonly ScenarioShip[] | null {
+    return this.world ? (this.scenario?.ships ?? null) : null;
+  }
+
   /** Ship 0's name in a loaded file (null: the form's own ship). */
   get loadedShipName(): string | null {
     return this.template?.ship.name ?? null;

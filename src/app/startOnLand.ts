@@ -6,7 +6,11 @@
  *
  * A user's action never waits for the coastline index (built seconds after page load): main.ts
  * applies a click, or a load while the index is still being built, at once, and puts things back
- * (saying why, naming the ship) when the answer comes and it is on land.
+ * (saying why, naming the ship) when the answer comes and it is on land. The page then ends as the
+ * CLI would: a run started from such a file before the answer came is stopped (the CLI never runs
+ * it) and the page goes back to what was there before the load — form, file, queue, and the run
+ * the load replaced one Undo away again (lateLandCheck.ts decides what "before" is when several
+ * unchecked loads came one over another). A file the CLI accepts keeps all its ships running.
  */
 import type { ScenarioShip } from '../io/scenario';
 import { shipFromForm } from './formScenario';

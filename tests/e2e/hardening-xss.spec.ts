@@ -61,7 +61,8 @@ test('markup in scenario, ship and file names and in quoted input shows as typed
   const other = {
     ...example.ships[0],
     name: SHIP_NAME,
-    start: { ...own.start, lngDeg: own.start.lngDeg + 0.02 },
+    // 2 km west of the own ship, on water (0.02° east is the Chittagong shore: the CLI refuses it)
+    start: { ...own.start, lngDeg: own.start.lngDeg - 0.02 },
   };
   await load(page, { ...example, name: PAYLOAD(1), ships: [own, other] }, FILE_NAME);
   const notice = page.locator('#notice');
@@ -76,9 +77,21 @@ test('markup in scenario, ship and file names and in quoted input shows as typed
   await expect(page.getByText(`${FILE_NAME} was not loaded`)).toBeVisible();
   await nothingRan(page);
 
-  // The loaded ships run (names in the map, readouts, charts, traffic table) and still nothing runs.
+  // The loaded ships run (names in the map, readouts, charts, traffic table) and still nothing runs:
+  // both of them — the coastline's answer on the file (it may come after Start) keeps them.
   await page.getByRole('button', { name: 'Start', exact: true }).click();
+  await expect
+    .poll(() => page.evaluate(() => window.__mtsTraffic?.encounterStats().land), { timeout: 60_000 })
+    .toBe('ready');
   await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 5);
+  expect(await page.evaluate(() => window.__mts.snapshot()?.ships.map((s) => s.name))).toEqual([
+    'Own',
+    SHIP_NAME,
+  ]);
+  expect(await page.evaluate(() => window.__mts.state())).toBe('running');
+  const traffic = page.getByRole('region', { name: 'Traffic', exact: true });
+  await expect(traffic.getByText(SHIP_NAME, { exact: true })).toBeVisible();
+  await expect(traffic.getByText('Own', { exact: true })).toBeVisible();
   await page.screenshot({ path: 'test-results/hardening-xss.png' });
   await nothingRan(page);
   expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);

@@ -1,0 +1,159 @@
+/**
+ * A file loaded before the coastline index is ready (held back here, as on a slow machine) ends
+ * as the CLI would have it: a file the CLI refuses for a start on land is undone when the index
+ * comes — also when Start was pressed meanwhile (the run started from it is stopped, and the run
+ * the load had replaced is one Undo away again); a file the CLI accepts runs all its ships,
+ * whether the index comes before Start or after it.
+ */
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { field, openApp } from './page-helpers';
+
+const example = JSON.parse(readFileSync('examples/vlcc-35-turn.json', 'utf8'));
+const own = { ...example.ships[0], name: 'Own' }; // 22.2°N 91.8°E: water
+/** Own ship at `ownLatDeg`, 91.8°E, a second `dLngDeg` east of 22.2°N 91.8°E (+0.02: land; −0.02: water). */
+const twoShips = (name: string, dLngDeg: number, ownLatDeg = own.start.latDeg) => ({
+  ...example,
+  name,
+  ships: [
+    { ...own, start: { ...own.start, latDeg: ownLatDeg } },
+    { ...own, name: 'Other', start: { ...own.start, lngDeg: own.start.lngDeg + dLngDeg } },
+  ],
+});
+// its own ship a little north of the form's default start (22.2°N), so an undo shows in the form
+const ON_LAND = twoShips('Second ship on land', 0.02, 22.22);
+const ON_WATER = twoShips('Both on water', -0.02);
+
+/** The CLI's verdict on `scenario`: its exit code and stderr. */
+function cli(scenario: object): { code: number; stderr: string } {
+  const dir = mkdtempSync(join(tmpdir(), 'mts-late-'));
+  const file = join(dir, 's.json');
+  writeFileSync(file, JSON.stringify({ ...scenario, durationS: 1 }));
+  try {
+    execFileSync('npx', ['tsx', 'src/cli/simulate.ts', file, '--out', join(dir, 't.csv')], {
+      encoding: 'utf8',
+      stdio: 'pipe',
+    });
+    return { code: 0, stderr: '' };
+  } catch (e) {
+    const err = e as { status: number; stderr: string };
+    return { code: err.status, stderr: err.stderr };
+  }
+}
+
+/** Holds the land-10m coastline (the encounter worker's index) until the returned function is called. */
+async function holdCoastline(page: Page): Promise<() => void> {
+  let release = () => {};
+  const held = new Promise<void>((r) => (release = r));
+  await page.context().route('**/land-10m*.json', async (route) => {
+    await held;
+    await route.continue();
+  });
+  return release;
+}
+
+async function load(page: Page, scenario: object, name: string): Promise<void> {
+  await page.locator('input[type=file]').setInputFiles({
+    name,
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(scenario)),
+  });
+}
+
+const landState = (page: Page) => page.evaluate(() => window.__mtsTraffic?.encounterStats().land);
+const shipNames = (page: Page) =>
+  page.evaluate(() => window.__mts.snapshot()?.ships.map((s) => s.name) ?? null);
+const start = (page: Page) => page.getByRole('button', { name: 'Start', exact: true }).click();
+
+test('the fixtures: the CLI refuses the second ship on land and accepts it on water', () => {
+  const refused = cli(ON_LAND);
+  expect(refused.code).toBe(2);
+  expect(refused.stderr).toContain('ships[1] ("Other"): starts on land at 22.20000°, 91.82000°');
+  expect(cli(ON_WATER)).toEqual({ code: 0, stderr: '' });
+});
+
+test('a file refused for land, loaded and started before the index is ready: the run is stopped and the load undone, the run it replaced one Undo away', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  const lat0 = await field(page, 'Latitude (°)').inputValue();
+  expect(lat0).not.toBe('22.22');
+  // a run of the form's own ship, then the file loaded over it (that run is kept for Undo)
+  await start(page);
+  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 2);
+  await load(page, ON_LAND, 'land.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  await expect(page.getByText('Load scenario: your run at t =')).toBeVisible();
+  expect(await landState(page)).toBe('loading');
+  // Start before the index: the file's two ships sail
+  await start(page);
+  await expect.poll(() => shipNames(page)).toEqual(['Own', 'Other']);
+  release();
+  const banner = page.locator('#error-banner');
+  await expect(banner).toContainText(
+    'land.json was not loaded — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
+    {
+      timeout: 60_000,
+    },
+  );
+  await expect(banner).toContainText('the run started from it is stopped and the load is undone');
+  await expect(banner).toContainText('Nothing was changed.');
+  expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
+  expect(await shipNames(page)).toBeNull();
+  expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
+  await expect(page.getByText('Other: K′ 1.4')).toHaveCount(0); // the queue is empty again
+  // the run the load had replaced is back on offer
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.locator('#notice')).toContainText('Your run is back at t =');
+  expect((await shipNames(page))?.length).toBe(1);
+});
+
+test('two files refused for land, both before the index: the page goes back to before the first', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  const lat0 = await field(page, 'Latitude (°)').inputValue();
+  await load(page, ON_LAND, 'first.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land"');
+  await load(page, twoShips('Also on land', 0.02, 22.21), 'second.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Also on land"');
+  expect(await field(page, 'Latitude (°)').inputValue()).toBe('22.21');
+  expect(lat0).toBe('22.2'); // neither file's
+  expect(await landState(page)).toBe('loading');
+  release();
+  const banner = page.locator('#error-banner');
+  await expect(banner).toContainText('second.json was not loaded — ships[1] ("Other")', { timeout: 60_000 });
+  await expect(banner).toContainText('the load is undone. Nothing was changed.');
+  // not back to first.json (refused too), but to what was there before it
+  expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
+  await start(page);
+  expect((await shipNames(page))?.length).toBe(1);
+});
+
+for (const when of ['before Start', 'after Start'] as const)
+  test(`a file the CLI accepts, loaded before the index is ready, runs all its ships (index ${when})`, async ({
+    page,
+  }) => {
+    test.setTimeout(90_000);
+    const release = await holdCoastline(page);
+    await openApp(page);
+    await load(page, ON_WATER, 'water.json');
+    await expect(page.locator('#notice')).toContainText('Loaded "Both on water": 2 ship(s)');
+    expect(await landState(page)).toBe('loading');
+    if (when === 'after Start') await start(page);
+    release();
+    await expect.poll(() => landState(page), { timeout: 60_000 }).toBe('ready');
+    if (when === 'before Start') await start(page);
+    // long enough for the file's land answer (it follows the index) to have come
+    await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 3);
+    expect(await shipNames(page)).toEqual(['Own', 'Other']);
+    expect(await page.evaluate(() => window.__mts.state())).toBe('running');
+    await expect(page.locator('#error-banner')).toBeEmpty();
+  });
