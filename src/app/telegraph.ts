@@ -20,6 +20,7 @@ import {
   type EngineOrder,
 } from '../sim/engine';
 import type { World } from '../sim/world';
+import { revPerSToRpm } from '../sim/units';
 
 /** Who gave an engine order. */
 export type EngineSource = 'control' | 'keyboard' | 'gamepad' | 'trial';
@@ -155,7 +156,7 @@ export class Telegraph {
     return {
       order: w.engineOrder(i),
       asternAvailable: supportsAstern(model),
-      revPerMin: model.fullRevPerS === undefined ? null : w.propRevPerS(i) * 60,
+      revPerMin: model.fullRevPerS === undefined ? null : revPerSToRpm(w.propRevPerS(i)),
     };
   }
 

@@ -7,6 +7,7 @@
 export const METRES_PER_NAUTICAL_MILE = 1852;
 const MPS_PER_KNOT = METRES_PER_NAUTICAL_MILE / 3600;
 const RAD_PER_DEG = Math.PI / 180;
+const SECONDS_PER_MINUTE = 60;
 const TWO_PI = 2 * Math.PI;
 
 export const knToMps = (speedKn: number): number => speedKn * MPS_PER_KNOT;
@@ -14,6 +15,10 @@ export const mpsToKn = (speedMps: number): number => speedMps / MPS_PER_KNOT;
 export const degToRad = (deg: number): number => deg * RAD_PER_DEG;
 export const radToDeg = (rad: number): number => rad / RAD_PER_DEG;
 export const metresToNm = (m: number): number => m / METRES_PER_NAUTICAL_MILE;
+/** Rate of turn: °/s (the sim's ROT, in degrees at the boundary) → °/min (what a ship's ROT indicator shows). */
+export const degPerSToDegPerMin = (rotDegPerS: number): number => rotDegPerS * SECONDS_PER_MINUTE;
+/** Propeller (or any) revolutions per second → revolutions per minute (rpm). */
+export const revPerSToRpm = (revPerS: number): number => revPerS * SECONDS_PER_MINUTE;
 
 /** Wraps an angle in degrees to [0, 360). */
 export function wrapDeg360(deg: number): number {

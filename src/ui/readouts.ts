@@ -9,7 +9,7 @@
  */
 import { DEFAULT_MAX_RUDDER_DEG } from '../app/defaults';
 import type { ShipSnapshot } from '../sim/ship';
-import { metresToNm } from '../sim/units';
+import { degPerSToDegPerMin, metresToNm } from '../sim/units';
 import { formatHeading, formatSigned, toDegMin } from './format';
 
 interface Readout {
@@ -161,7 +161,7 @@ export function mountReadouts(container: HTMLElement): Readouts {
     set('time', s.tS.toFixed(1));
     set('heading', formatHeading(s.headingDeg));
     set('rot', formatSigned(s.rotDegPerS, 3));
-    set('rotMin', formatSigned(s.rotDegPerS * 60, 1));
+    set('rotMin', formatSigned(degPerSToDegPerMin(s.rotDegPerS), 1));
     // Headway sign: a ship going astern has |β| > 90°.
     set('speed', (Math.abs(s.driftDeg) > 90 ? -s.speedKn : s.speedKn).toFixed(2));
     set('sog', (s.sogKn ?? s.speedKn).toFixed(2));

@@ -8,6 +8,7 @@
 import type { SelectedShipValues, SelectedShipsView } from '../app/trafficPanels';
 import { formatHeading, formatSigned } from './format';
 import { cogDegOf, sogKnOf } from '../io/nmea/overGround';
+import { degPerSToDegPerMin } from '../sim/units';
 
 interface Quantity {
   readonly label: string;
@@ -19,7 +20,7 @@ const dash = (x: number, digits: number) => (Number.isFinite(x) ? formatSigned(x
 const QUANTITIES: readonly Quantity[] = [
   { label: 'Role', text: (v) => v.role },
   { label: 'Heading (°)', text: (v) => formatHeading(v.ship.headingDeg) },
-  { label: 'Rate of turn (°/min)', text: (v) => formatSigned(v.ship.rotDegPerS * 60, 1) },
+  { label: 'Rate of turn (°/min)', text: (v) => formatSigned(degPerSToDegPerMin(v.ship.rotDegPerS), 1) },
   { label: 'Rudder angle (°)', text: (v) => formatSigned(v.ship.rudderDeg, 1) },
   { label: 'SOG (kn)', text: (v) => sogKnOf(v.ship).toFixed(2) },
   { label: 'COG (°)', text: (v) => formatHeading(cogDegOf(v.ship)) },

@@ -8,6 +8,7 @@ import type { ShipSnapshot } from '../../sim/ship';
 import { AisBitWriter } from './aisBits';
 import { frameSentence } from './checksum';
 import { cogDegOf, sogKnOf } from './overGround';
+import { degPerSToDegPerMin } from '../../sim/units';
 
 /** Navigational status 0: under way using engine. */
 export const NAV_STATUS_UNDER_WAY = 0;
@@ -47,7 +48,7 @@ export function positionReportBits(r: PositionReport): AisBitWriter {
     .uint(0, 2) // repeat indicator
     .uint(r.mmsi, 30)
     .uint(NAV_STATUS_UNDER_WAY, 4)
-    .int(aisRotField(s.rotDegPerS * 60), 8)
+    .int(aisRotField(degPerSToDegPerMin(s.rotDegPerS)), 8)
     .uint(sogField(sogKnOf(s)), 10)
     .uint(1, 1) // position accuracy: high (DGNSS-grade; the sim's position is exact)
     .int(Math.round(s.lngDeg * 600_000), 28) // 1/10 000 min

@@ -7,6 +7,7 @@ import type { ShipSnapshot } from '../../sim/ship';
 import { frameSentence } from './checksum';
 import { cogDegOf, sogKnOf } from './overGround';
 import { nmeaDate, nmeaTime } from './utcTime';
+import { degPerSToDegPerMin } from '../../sim/units';
 
 const KMH_PER_KN = 1.852;
 
@@ -58,7 +59,7 @@ export function hdt(s: ShipSnapshot): string {
 
 /** TIROT: rate of turn in °/min, negative = bow turning to port; status A. */
 export function rot(s: ShipSnapshot): string {
-  return frameSentence(`TIROT,${(s.rotDegPerS * 60).toFixed(1)},A`);
+  return frameSentence(`TIROT,${degPerSToDegPerMin(s.rotDegPerS).toFixed(1)},A`);
 }
 
 /** IIRSA: starboard (single) rudder sensor in degrees, negative = port rudder; port sensor empty. */

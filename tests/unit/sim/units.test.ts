@@ -1,10 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
+  degPerSToDegPerMin,
   degToRad,
   knToMps,
   mpsToKn,
   radToDeg,
+  revPerSToRpm,
   wrapDeg180,
   wrapDeg360,
   wrapRad2Pi,
@@ -17,6 +19,18 @@ describe('units', () => {
     expect(mpsToKn(knToMps(7.3))).toBeCloseTo(7.3, 12);
     expect(degToRad(180)).toBe(Math.PI);
     expect(radToDeg(Math.PI / 2)).toBeCloseTo(90, 12);
+  });
+
+  it('gives per-second rates per minute: rate of turn in °/min, propeller revs in rpm', () => {
+    // A standard-rate turn (3 °/s) is 180 °/min: 360° in two minutes.
+    expect(degPerSToDegPerMin(3)).toBe(180);
+    expect(degPerSToDegPerMin(-0.25)).toBe(-15);
+    // 1 rev/s is 60 rpm; 1.5 rev/s is 90 rpm.
+    expect(revPerSToRpm(1)).toBe(60);
+    expect(revPerSToRpm(1.5)).toBe(90);
+    // the same figure as before the converter, to the bit (goldens and NMEA stay byte-identical)
+    fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(degPerSToDegPerMin(x), x * 60)));
+    fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(revPerSToRpm(x), x * 60)));
   });
 
   it('wraps degrees into [0,360) and (−180,180]', () => {
