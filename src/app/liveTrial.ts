@@ -117,7 +117,11 @@ export class LiveTrial {
     const w = this.world;
     const t = w.tS;
     const psi = w.state(0)[IDX_PSI];
-    if (this.k >= this.maxSteps || this.plan.stop(t, psi - this.psiStart, headwayMps(w, 0))) {
+    const headway = headwayMps(
+      w.speedThroughWaterMps(0),
+      w.spec(0).model.driftRad(w.state(0) as Float64Array),
+    );
+    if (this.k >= this.maxSteps || this.plan.stop(t, psi - this.psiStart, headway)) {
       this.finished = true;
       return true;
     }

@@ -6,7 +6,7 @@
 import { DEFAULT_DT_S, World, type WorldEnvironment } from '../world';
 import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipSpec } from '../ship';
 import { TurningHelmsman, ZigzagHelmsman, type Helmsman } from './helmsman';
-import { emptyTrack, type MutableTrack, type Track } from './track';
+import { emptyTrack, headwayMps, type MutableTrack, type Track } from './track';
 import { turningMetrics, type TurningMetrics } from './turning';
 import { zigzagMetrics, type ZigzagMetrics } from './zigzag';
 import { stoppingMetrics, type StoppingMetrics } from './stopping';
@@ -83,12 +83,6 @@ export function appendSample(track: MutableTrack, world: World, index: number): 
   track.driftRad.push(model.driftRad(y as Float64Array));
 }
 
-/** Ship `index`'s headway: speed through the water along its heading (U·cos β), m/s. */
-export function headwayMps(world: World, index: number): number {
-  const y = world.state(index) as Float64Array;
-  return world.speedThroughWaterMps(index) * Math.cos(world.spec(index).model.driftRad(y));
-}
-
 /**
  * Runs `spec` (its own rudder schedule ignored) under `helmsman` until `stop` says so;
  * `engineOrder`, if given, is ordered at t = 0 (and the ship's engine schedule is ignored too).
@@ -112,7 +106,8 @@ export function runWithHelmsman(
     appendSample(track, world, 0);
     const t = world.tS;
     const psi = world.state(0)[IDX_PSI];
-    if (k >= maxSteps || stop(t, psi - psiStart, headwayMps(world, 0))) break;
+    // the headway of the sample just recorded (the ship now)
+    if (k >= maxSteps || stop(t, psi - psiStart, headwayMps(track.speedMps[k], track.driftRad[k]))) break;
     const cmd = helmsman.update(t, psi);
     if (cmd !== null) {
       world.setRudderCommand(0, cmd);

@@ -13,7 +13,7 @@
  * interpolated linearly between samples. SI units; names carry them.
  */
 import type { ImoCheck } from './imo';
-import { atIndex, checkTrack, firstFallingCrossing, unwrapHeadings, type Track } from './track';
+import { atIndex, checkTrack, firstFallingCrossing, headwayMps, unwrapHeadings, type Track } from './track';
 import { indexAtTime } from './turning';
 import { radToDeg } from '../units';
 
@@ -57,11 +57,11 @@ export function stoppingChecks(lengthM: number, trackReachM: number | null): Imo
 }
 
 /** Headway u = U·cos β of every sample, m/s (U if the track has no drift angle). */
-export function headwayOf(track: Track): Float64Array {
+function headwayColumn(track: Track): Float64Array {
   const n = track.tS.length;
   const out = new Float64Array(n);
   const drift = track.driftRad && track.driftRad.length === n ? track.driftRad : null;
-  for (let i = 0; i < n; i++) out[i] = track.speedMps[i] * (drift ? Math.cos(drift[i]) : 1);
+  for (let i = 0; i < n; i++) out[i] = headwayMps(track.speedMps[i], drift ? drift[i] : 0);
   return out;
 }
 
@@ -89,7 +89,7 @@ export function stoppingMetrics(track: Track, opts: StoppingMetricsOptions): Sto
         path[i - 1] + Math.hypot(track.northM[i] - track.northM[i - 1], track.eastM[i] - track.eastM[i - 1]);
   }
   const from = Math.ceil(i0);
-  const iStop = firstFallingCrossing(headwayOf(track), 0, from);
+  const iStop = firstFallingCrossing(headwayColumn(track), 0, from);
   const at = (col: ArrayLike<number>) => (iStop === null ? null : atIndex(col, iStop));
   const trackReachM = iStop === null ? null : atIndex(path, iStop) - atIndex(path, i0);
   const headReachM = at(along);

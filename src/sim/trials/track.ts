@@ -34,6 +34,14 @@ export interface MutableTrack extends Track {
   readonly driftRad: number[];
 }
 
+/**
+ * Headway: the speed through the water along the heading, u = U·cos β, m/s (negative going
+ * astern). The one definition, for a recorded sample and for a running ship alike.
+ */
+export function headwayMps(speedThroughWaterMps: number, driftRad: number): number {
+  return speedThroughWaterMps * Math.cos(driftRad);
+}
+
 export function emptyTrack(): MutableTrack {
   return {
     tS: [],

@@ -25,7 +25,7 @@ describe('recorded speed after an engine order', () => {
     expect(ratio).toBeGreaterThan(0.2);
     expect(ratio).toBeLessThan(0.5);
     expect(track.speedMps[1]).toBe(w.speedThroughWaterMps(0));
-    expect(headwayMps(w, 0)).toBe(w.speedThroughWaterMps(0));
+    expect(headwayMps(track.speedMps[1], track.driftRad[1])).toBe(w.speedThroughWaterMps(0));
     expect(w.shipSnapshot(0).speedKn).toBeCloseTo(track.speedMps[1] / knToMps(1), 9);
   });
 });
