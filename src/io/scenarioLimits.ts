@@ -31,6 +31,10 @@ export const MAX_T_PRIME = 100;
 export const MAX_ABS_LAT_DEG = 89;
 /** Longitudes within ±this, degrees. */
 export const MAX_ABS_LNG_DEG = 180;
+/** Fastest sea current, kn (the strongest tidal races run ≈ 9–10 kn; no sea current runs faster). */
+export const MAX_CURRENT_DRIFT_KN = 10;
+/** Strongest mean wind and largest gust, kn (beyond any wind a ship sails in). */
+export const MAX_WIND_KN = 100;
 /** Most ships one scenario file's `"traffic"` may generate (the CLI's scale; issue 10 runs 10 000). */
 export const MAX_TRAFFIC_SHIPS = 20_000;
 /**

@@ -46,6 +46,16 @@ function boundedArray<T extends z.ZodType>(
   });
 }
 
+/** A latitude or longitude within the limits (ships' starts, waypoints, track and current points). */
+const latDeg = () =>
+  finite()
+    .gte(-L.MAX_ABS_LAT_DEG, `must be ≥ −${L.MAX_ABS_LAT_DEG}`)
+    .lte(L.MAX_ABS_LAT_DEG, `must be ≤ ${L.MAX_ABS_LAT_DEG}`);
+const lngDeg = () =>
+  finite()
+    .gte(-L.MAX_ABS_LNG_DEG, `must be ≥ −${L.MAX_ABS_LNG_DEG}`)
+    .lte(L.MAX_ABS_LNG_DEG, `must be ≤ ${L.MAX_ABS_LNG_DEG}`);
+
 const name = (what: string) =>
   z
     .string({ error: `must be text (the ${what}'s name)` })
@@ -82,8 +92,8 @@ export const mmgModelSchema = z
 export const trackPointSchema = z
   .object({
     atS: finite().gte(0, 'must be ≥ 0'),
-    latDeg: finite().gte(-89, 'must be ≥ −89').lte(89, 'must be ≤ 89'),
-    lngDeg: finite().gte(-180, 'must be ≥ −180').lte(180, 'must be ≤ 180'),
+    latDeg: latDeg(),
+    lngDeg: lngDeg(),
     /** Reported heading; without it the leg's course is used. */
     headingDeg: finite().gte(0, 'must be ≥ 0').lt(360, 'must be < 360').optional(),
   })
@@ -126,12 +136,14 @@ export const rudderCommandSchema = z
 
 // --- Environment and engine orders (issue 11; DESIGN.md "Environment"): current set = where the
 // water flows TO, wind from = where it blows FROM, degrees clockwise from true north. ---
-const driftKn = finite().gte(0, 'must be ≥ 0').lte(10, 'must be ≤ 10 kn (no sea current runs faster)');
+const driftKn = finite()
+  .gte(0, 'must be ≥ 0')
+  .lte(L.MAX_CURRENT_DRIFT_KN, `must be ≤ ${L.MAX_CURRENT_DRIFT_KN} kn (no sea current runs faster)`);
 
 export const currentPointSchema = z
   .object({
-    latDeg: finite().gte(-89, 'must be ≥ −89').lte(89, 'must be ≤ 89'),
-    lngDeg: finite().gte(-180, 'must be ≥ −180').lte(180, 'must be ≤ 180'),
+    latDeg: latDeg(),
+    lngDeg: lngDeg(),
     setDeg: finite(),
     driftKn,
   })
@@ -166,8 +178,10 @@ export const currentSchema = z
 export const windSchema = z
   .object({
     fromDeg: finite(),
-    speedKn: finite().gte(0, 'must be ≥ 0').lte(100, 'must be ≤ 100 kn (beyond any wind a ship sails in)'),
-    gustKn: finite().gte(0, 'must be ≥ 0').lte(100, 'must be ≤ 100 kn').default(0),
+    speedKn: finite()
+      .gte(0, 'must be ≥ 0')
+      .lte(L.MAX_WIND_KN, `must be ≤ ${L.MAX_WIND_KN} kn (beyond any wind a ship sails in)`),
+    gustKn: finite().gte(0, 'must be ≥ 0').lte(L.MAX_WIND_KN, `must be ≤ ${L.MAX_WIND_KN} kn`).default(0),
     seed: z.number().int('must be an integer').default(1),
   })
   .strict();
@@ -189,8 +203,8 @@ export const engineCommandSchema = z
 // --- Autopilot (issue 9.2; src/sim/autopilot): per ship, optional --------------------------------
 export const waypointSchema = z
   .object({
-    latDeg: finite().gte(-89, 'must be ≥ −89').lte(89, 'must be ≤ 89'),
-    lngDeg: finite().gte(-180, 'must be ≥ −180').lte(180, 'must be ≤ 180'),
+    latDeg: latDeg(),
+    lngDeg: lngDeg(),
   })
   .strict();
 
@@ -238,12 +252,8 @@ export const shipSchema = z
       .strict(),
     start: z
       .object({
-        latDeg: finite()
-          .gte(-L.MAX_ABS_LAT_DEG, `must be ≥ −${L.MAX_ABS_LAT_DEG}`)
-          .lte(L.MAX_ABS_LAT_DEG, `must be ≤ ${L.MAX_ABS_LAT_DEG}`),
-        lngDeg: finite()
-          .gte(-L.MAX_ABS_LNG_DEG, `must be ≥ −${L.MAX_ABS_LNG_DEG}`)
-          .lte(L.MAX_ABS_LNG_DEG, `must be ≤ ${L.MAX_ABS_LNG_DEG}`),
+        latDeg: latDeg(),
+        lngDeg: lngDeg(),
         headingDeg: finite()
           .gte(-L.MAX_ABS_HEADING_DEG, `must be ≥ −${L.MAX_ABS_HEADING_DEG}°`)
           .lte(L.MAX_ABS_HEADING_DEG, `must be ≤ ${L.MAX_ABS_HEADING_DEG}°`),

@@ -14,6 +14,7 @@ import {
   type Environment,
   type EnvironmentTexts,
 } from '../app/environmentSettings';
+import { MAX_CURRENT_DRIFT_KN, MAX_WIND_KN } from '../io/scenarioLimits';
 
 export interface EnvironmentPanel {
   /** Shows `env` (applied or loaded) in the fields. */
@@ -31,7 +32,7 @@ const FIELDS: readonly { key: keyof EnvironmentTexts; label: string; title: stri
   {
     key: 'currentDriftKn',
     label: ENVIRONMENT_FIELDS.currentDriftKn.label,
-    title: 'Speed of the current, 0–10 kn (empty: no current)',
+    title: `Speed of the current, 0–${MAX_CURRENT_DRIFT_KN} kn (empty: no current)`,
   },
   {
     key: 'windFromDeg',
@@ -41,12 +42,12 @@ const FIELDS: readonly { key: keyof EnvironmentTexts; label: string; title: stri
   {
     key: 'windSpeedKn',
     label: ENVIRONMENT_FIELDS.windSpeedKn.label,
-    title: 'Mean true wind speed, 0–100 kn (empty: no wind)',
+    title: `Mean true wind speed, 0–${MAX_WIND_KN} kn (empty: no wind)`,
   },
   {
     key: 'windGustKn',
     label: ENVIRONMENT_FIELDS.windGustKn.label,
-    title: 'Largest gust above or below the mean, kn (empty: none)',
+    title: `Largest gust above or below the mean, 0–${MAX_WIND_KN} kn (empty: none)`,
   },
   {
     key: 'windSeed',
