@@ -1,5 +1,5 @@
 import { defineConfig } from 'vitest/config';
-import { CSP_META } from './src/security/csp';
+import { CSP_META } from './src/security/csp.ts';
 
 export default defineConfig({
   base: './',

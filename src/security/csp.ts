@@ -13,7 +13,7 @@
  *   would let the page send data anywhere, and plotters elsewhere reach the bridge's TCP port anyway;
  * - styles: 'unsafe-inline' because Leaflet and Google Maps insert style elements (styles cannot run code).
  */
-import { BRIDGE_HOSTS } from '../io/nmea/bridgeUrl';
+import { BRIDGE_HOSTS } from '../io/nmea/bridgeUrl.ts';
 
 const GOOGLE =
   'https://*.googleapis.com https://*.gstatic.com https://*.google.com https://*.googleusercontent.com';
