@@ -89,7 +89,10 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   encounters.onEvents = (fresh, _tS, more) => onMonitorEvents(fresh, more);
   encounters.onFailure = (message) => deps.notify(message, 'error');
   // Traffic is generated on water with the coastline, as by the CLI (same seed, same ships).
-  encounters.onLand = () => (controller.land = encounters.land);
+  encounters.onLand = () => {
+    controller.land = encounters.land;
+    regenerateWithLand();
+  };
   let lastCheckS = -Infinity;
   /** The preview's check could not be posted (a check was in flight): post it when free. */
   let previewPending = false;
@@ -108,6 +111,8 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   let previewForMap: WorldSnapshot | null = null;
   let lastQueue: readonly ScenarioShip[] | null = null;
   let pendingFit = false;
+  /** Traffic generated before the coastline came, and the queue it made (null: none pending). */
+  let generatedWithoutLand: { s: Scenario; queue: readonly ScenarioShip[] } | null = null;
 
   // The running page's snapshot is columnar: these read it without building every ship's object.
   const ownIndices = (snap: WorldSnapshot | null): number[] => ownShipIndices(snap);
@@ -196,9 +201,38 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     if (controller.state !== 'idle') controller.reset();
     controller.queue.replace(ships.slice(1));
     lastQueue = controller.queue.list;
+    // Generated before the coastline index was ready: generated again on water when it comes.
+    generatedWithoutLand = encounters.land ? null : { s, queue: controller.queue.list };
     deps.queueChanged();
     deps.notify(`Generated ${ships.length - 1} ships (seed ${spec.seed}). Press Start.`);
     scenarioLoaded(s);
+  }
+
+  /**
+   * The coastline index arrived: traffic generated without it is generated again with it (same
+   * seed, now the CLI's ships, none on land), as a loaded file's traffic is — while the queue is
+   * still that traffic and no run has started from it (a run keeps its ships).
+   */
+  function regenerateWithLand(): void {
+    const g = generatedWithoutLand;
+    generatedWithoutLand = null;
+    if (!g || !encounters.land || controller.state !== 'idle' || controller.queue.list !== g.queue) return;
+    let ships: ScenarioShip[];
+    try {
+      ships = scenarioShips(g.s, encounters.land);
+    } catch (e) {
+      return deps.notify(
+        `Traffic was not generated again with the coastline — ${(e as Error).message}.`,
+        'error',
+      );
+    }
+    controller.queue.replace(ships.slice(1));
+    lastQueue = controller.queue.list;
+    deps.queueChanged();
+    deps.notify(
+      `Generated ${ships.length - 1} ships (seed ${g.s.traffic?.seed}) again, now with the coastline: the CLI's ships, none on land. Press Start.`,
+    );
+    scenarioLoaded(g.s);
   }
 
   /** Snapshot-shaped preview of the queued ships at their starts (before Start). */

@@ -157,3 +157,39 @@ for (const when of ['before Start', 'after Start'] as const)
     expect(await page.evaluate(() => window.__mts.state())).toBe('running');
     await expect(page.locator('#error-banner')).toBeEmpty();
   });
+
+test('traffic generated before the index is ready is generated again on water when it comes: the CLI accepts every start', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  await page.locator('summary', { hasText: 'Generate traffic' }).click();
+  const gen = page.locator('.generate-form');
+  // the default area: the Singapore Strait, with Singapore and Batam in it
+  await gen.getByLabel('Seed').fill('1');
+  await gen.getByLabel('Ships').fill('200');
+  await gen.getByRole('button', { name: 'Generate traffic' }).click();
+  await expect(page.locator('#notice')).toContainText('Generated 200 ships (seed 1). Press Start.');
+  expect(await landState(page)).toBe('loading');
+  const saved = async () => {
+    const download = page.waitForEvent('download');
+    await page.getByRole('button', { name: 'Save scenario' }).click();
+    const path = await (await download).path();
+    return JSON.parse(readFileSync(path, 'utf8')) as { ships: { name: string }[] };
+  };
+  // without the coastline some of these start on land: the CLI refuses the file as it is now
+  const before = await saved();
+  expect(before.ships).toHaveLength(201);
+  const refused = cli(before);
+  expect(refused.code).toBe(2);
+  expect(refused.stderr).toContain('starts on land');
+  release();
+  await expect(page.locator('#notice')).toContainText(
+    "Generated 200 ships (seed 1) again, now with the coastline: the CLI's ships, none on land.",
+    { timeout: 60_000 },
+  );
+  const after = await saved();
+  expect(after.ships).toHaveLength(201);
+  expect(cli(after)).toEqual({ code: 0, stderr: '' });
+});
