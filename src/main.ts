@@ -45,6 +45,7 @@ import { mountReplayTimeline } from './ui/replayTimeline';
 import type { Scenario } from './io/scenario';
 import type { MapAnnotation } from './map/mapView';
 import { mountEnvironmentPage } from './ui/environmentPage';
+import { keepEnvironmentAcrossReload } from './app/environmentSettings';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
@@ -103,6 +104,8 @@ $('readouts').after(autopilotBox);
 const environmentBox = document.createElement('div');
 $('readouts').after(environmentBox);
 const environmentPage = mountEnvironmentPage(environmentBox, controller);
+// An environment applied with no run going is kept across a reload too (a run's comes back with it).
+keepEnvironmentAcrossReload(controller.environment, localStorage);
 environmentPage.formChanged(form.model());
 const autopilot = mountAutopilotPanel(autopilotBox, {
   headingHold: () => controller.setAutopilot({ mode: 'heading' }),

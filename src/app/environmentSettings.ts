@@ -146,3 +146,29 @@ export function describePoints(env: Environment | undefined): string | null {
   const p = env?.current?.points;
   return p ? `a field of ${p.length} measured current${p.length === 1 ? '' : 's'} (from the file)` : null;
 }
+
+/** Where the environment for the next Start is kept across a reload (beside the session's own key). */
+const ENVIRONMENT_KEY = 'mts.environment.v1';
+
+/**
+ * Keeps `settings` across a reload: what was there (applied in the panel, or a loaded file's) is
+ * set again now — checked by the file schema, a stored value it refuses is dropped — and every
+ * change is stored. A restored run then sets its own environment over it, as at Start.
+ * Storage full or disabled: the environment just is not kept (nothing else depends on it).
+ */
+export function keepEnvironmentAcrossReload(settings: EnvironmentSettings, storage: Storage): void {
+  try {
+    const text = storage.getItem(ENVIRONMENT_KEY);
+    if (text) settings.set(validateEnvironment(JSON.parse(text)));
+  } catch {
+    // unreadable, or from an older build: start with still water and air
+  }
+  settings.onChange((env) => {
+    try {
+      if (env) storage.setItem(ENVIRONMENT_KEY, JSON.stringify(env));
+      else storage.removeItem(ENVIRONMENT_KEY);
+    } catch {
+      // storage full or disabled
+    }
+  });
+}

@@ -250,6 +250,25 @@ test.describe('environment and engine telegraph in the page', () => {
     expect(replay.ships[0].engineOrder).toBe('slow_astern');
   });
 
+  test('an environment applied with no run going is kept across a reload, and the next Start uses it', async ({
+    page,
+  }) => {
+    await openApp(page);
+    await setEnvironment(page, { setDeg: '90', driftKn: '2', fromDeg: '300', windKn: '20' });
+    await expect(envError(page)).toBeEmpty();
+    await page.reload();
+    await expect(page.locator('.leaflet-container')).toBeVisible();
+    await expect(field(page, 'Current set (° to)')).toHaveValue('90');
+    await expect(field(page, 'Current drift (kn)')).toHaveValue('2');
+    await expect(field(page, 'Wind from (°)')).toHaveValue('300');
+    await expect(field(page, 'Wind speed (kn)')).toHaveValue('20');
+    // The run has it: a 2 kn current setting east (the default VLCC heads north at 15.5 kn).
+    await page.getByRole('button', { name: 'Start' }).click();
+    const s = await waitForSimTime(page, 2);
+    expect(s.ships[0].sogKn).toBeCloseTo(Math.hypot(15.5, 2), 0);
+    expect(s.ships[0].cogDeg).toBeGreaterThan(5);
+  });
+
   test('bad input is refused naming the field, and nothing changes', async ({ page }, testInfo) => {
     await openApp(page);
     await setEnvironment(page, { setDeg: '90', driftKn: '1.5' });

@@ -3,6 +3,7 @@ import {
   EMPTY_ENVIRONMENT_TEXTS,
   EnvironmentSettings,
   environmentFromTexts,
+  keepEnvironmentAcrossReload,
   textsFromEnvironment,
 } from '../../../src/app/environmentSettings';
 import { ScenarioError, validateScenario } from '../../../src/io/scenario';
@@ -120,5 +121,54 @@ describe('environment settings (the page panel) = the file schema', () => {
     expect(s.value).toEqual({ current: points, wind: { fromDeg: 10, speedKn: 5, gustKn: 0, seed: 1 } });
     s.apply(texts({ currentSetDeg: '45', currentDriftKn: '2' }));
     expect(s.value).toEqual({ current: { setDeg: 45, driftKn: 2 } });
+  });
+});
+
+/** A localStorage stand-in (Node has none): the Storage methods the page uses. */
+function memoryStorage(): Storage {
+  const m = new Map<string, string>();
+  return {
+    get length() {
+      return m.size;
+    },
+    clear: () => m.clear(),
+    getItem: (k) => m.get(k) ?? null,
+    key: (i) => [...m.keys()][i] ?? null,
+    removeItem: (k) => void m.delete(k),
+    setItem: (k, v) => void m.set(k, String(v)),
+  };
+}
+
+describe('the environment across a reload', () => {
+  it('an environment applied with no run comes back on the next page; cleared, it stays cleared', () => {
+    const storage = memoryStorage();
+    const before = new EnvironmentSettings();
+    keepEnvironmentAcrossReload(before, storage);
+    expect(
+      before.apply(
+        texts({ currentSetDeg: '45', currentDriftKn: '1.5', windFromDeg: '300', windSpeedKn: '20' }),
+      ),
+    ).toEqual([]);
+    const after = new EnvironmentSettings();
+    keepEnvironmentAcrossReload(after, storage);
+    expect(after.value).toEqual(before.value);
+    expect(after.value).toEqual({
+      current: { setDeg: 45, driftKn: 1.5 },
+      wind: { fromDeg: 300, speedKn: 20, gustKn: 0, seed: 1 },
+    });
+    after.apply(EMPTY_ENVIRONMENT_TEXTS);
+    const third = new EnvironmentSettings();
+    keepEnvironmentAcrossReload(third, storage);
+    expect(third.value).toBeUndefined();
+  });
+
+  it('a stored value the file schema refuses, or unreadable text, is dropped: still water and air', () => {
+    for (const stored of ['{not json', JSON.stringify({ current: { setDeg: 0, driftKn: 50 } }), '[]']) {
+      const storage = memoryStorage();
+      storage.setItem('mts.environment.v1', stored);
+      const s = new EnvironmentSettings();
+      keepEnvironmentAcrossReload(s, storage);
+      expect(s.value).toBeUndefined();
+    }
   });
 });
