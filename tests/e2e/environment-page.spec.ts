@@ -10,7 +10,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { field, fill, openApp, readout, readoutNumber, snapshot, waitForSimTime } from './page-helpers';
-import { presetApiKey, serveGoogleStandIn } from './support/google-stand-in-route';
+import { openWithGoogleStandIn } from './support/google-stand-in-route';
 
 const CURRENT_COLOR = '#00838f';
 const WIND_COLOR = '#6a1b9a';
@@ -101,10 +101,7 @@ test.describe('environment and engine telegraph in the page', () => {
   test('stand-in Google Maps: the arrows are Polylines through the adapter, redrawn as the ship moves', async ({
     page,
   }) => {
-    await serveGoogleStandIn(page);
-    await presetApiKey(page, 'stand-in-test-key');
-    await page.goto('/');
-    await expect(page.locator('#map[data-mts-provider="google"]')).toHaveCount(1);
+    await openWithGoogleStandIn(page, 'stand-in-test-key');
     await chooseMmg(page);
     await setEnvironment(page, { setDeg: '180', driftKn: '2', fromDeg: '45', windKn: '30' });
     await page.getByRole('button', { name: 'Start' }).click();

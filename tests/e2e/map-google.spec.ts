@@ -10,7 +10,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 
-import { presetApiKey, serveGoogleStandIn } from './support/google-stand-in-route';
+import { openWithGoogleStandIn, serveGoogleStandIn } from './support/google-stand-in-route';
 
 const textbox = (page: Page, name: string) => page.getByRole('textbox', { name, exact: true });
 
@@ -100,10 +100,7 @@ test('stand-in Google Maps: key from the settings panel, chosen map type, click 
 test('stand-in Google Maps: a key already saved is used at load, and Reset clears the trail', async ({
   page,
 }) => {
-  await serveGoogleStandIn(page);
-  await presetApiKey(page, 'saved-stand-in-key');
-  await page.goto('/');
-  await expect(page.locator('#map[data-mts-provider="google"]')).toHaveCount(1);
+  await openWithGoogleStandIn(page, 'saved-stand-in-key');
   expect(await page.evaluate(() => window.__googleStandIn!.key)).toBe('saved-stand-in-key');
   await startTurning(page);
   await expect.poll(() => trailLength(page), { timeout: 15_000 }).toBeGreaterThan(2);
@@ -131,10 +128,7 @@ const lastMapSetup = (page: Page) =>
 test('stand-in Google Maps: map options (no keyboard shortcuts, greedy gestures); no map ID → no mapId and classic markers; own map ID → advanced markers; a map ID without them → classic', async ({
   page,
 }) => {
-  await serveGoogleStandIn(page);
-  await presetApiKey(page, 'stand-in-test-key');
-  await page.goto('/');
-  await expect(page.locator('#map[data-mts-provider="google"]')).toHaveCount(1);
+  await openWithGoogleStandIn(page, 'stand-in-test-key');
   await expect(page.locator('#map[data-mts-markers="classic"]')).toHaveCount(1);
   let setup = await lastMapSetup(page);
   // The arrow keys steer the ship, so Google's own keyboard shortcuts must be off.
@@ -178,10 +172,7 @@ test('stand-in Google Maps: map options (no keyboard shortcuts, greedy gestures)
 test('stand-in Google Maps: follow moves the camera without animation — the ship stays centred at ×10 (panTo would lag)', async ({
   page,
 }) => {
-  await serveGoogleStandIn(page);
-  await presetApiKey(page, 'stand-in-test-key');
-  await page.goto('/');
-  await expect(page.locator('#map[data-mts-provider="google"]')).toHaveCount(1);
+  await openWithGoogleStandIn(page, 'stand-in-test-key');
   await startTurning(page);
   await expect.poll(() => trailLength(page), { timeout: 15_000 }).toBeGreaterThan(2);
   // Close in (≈ 1 m per pixel) so a lag of a fraction of a second is many pixels.

@@ -11,7 +11,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { openApp } from './page-helpers';
 import { loadScenario } from '../../src/io/scenario';
 import { generatedShips } from '../../src/io/trafficScenario';
-import { presetApiKey, serveGoogleStandIn } from './support/google-stand-in-route';
+import { openWithGoogleStandIn } from './support/google-stand-in-route';
 import { trafficScenario } from './traffic-scenario';
 
 const SCREENS = 'test-results/screens';
@@ -197,10 +197,7 @@ test('5 000 ships: the table keeps a handful of rows in the DOM and scrolls to t
 test('Google Maps (stand-in): traffic on one OverlayView canvas, fitted across the antimeridian, a click selects', async ({
   page,
 }) => {
-  await serveGoogleStandIn(page);
-  await presetApiKey(page, 'stand-in-key');
-  await page.goto('/');
-  await expect(page.locator('#map[data-mts-provider="google"]')).toHaveCount(1);
+  await openWithGoogleStandIn(page, 'stand-in-key');
   await loadScenarioFile(
     page,
     trafficScenario({

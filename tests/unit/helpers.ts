@@ -1,3 +1,5 @@
+import { afterEach, beforeEach } from 'vitest';
+import { ScenarioError, validateScenario } from '../../src/io/scenario';
 import { NomotoModel } from '../../src/sim/nomoto';
 import type { ShipSnapshot, ShipSpec } from '../../src/sim/ship';
 import { degToRad, knToMps } from '../../src/sim/units';
@@ -52,4 +54,37 @@ export function chartShip(tS: number, headingDeg: number, rotDegPerS = 0, rudder
     lengthM: 320,
     breadthM: 58,
   };
+}
+
+/** The issues `validateScenario` reports for `data` (none: []); any other throw escapes. */
+export function scenarioIssues(data: unknown): string[] {
+  try {
+    validateScenario(data);
+  } catch (e) {
+    if (e instanceof ScenarioError) return [...e.issues];
+    throw e;
+  }
+  return [];
+}
+
+/**
+ * Replaces requestAnimationFrame for each test of the file with a hand-driven one: the callback of
+ * the last request waits until the test calls the returned `frame(ms)` (one browser frame).
+ */
+export function manualAnimationFrames(): { frame: (ms: number) => void; pending: () => boolean } {
+  let pending: ((t: number) => void) | null = null;
+  const g = globalThis as unknown as { requestAnimationFrame: unknown; cancelAnimationFrame: unknown };
+  beforeEach(() => {
+    g.requestAnimationFrame = (cb: (t: number) => void) => {
+      pending = cb;
+      return 1;
+    };
+    g.cancelAnimationFrame = () => (pending = null);
+  });
+  afterEach(() => {
+    delete g.requestAnimationFrame;
+    delete g.cancelAnimationFrame;
+    pending = null;
+  });
+  return { frame: (ms) => pending!(ms), pending: () => pending !== null };
 }

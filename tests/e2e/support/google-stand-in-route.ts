@@ -5,7 +5,7 @@
  * - `failGoogle` aborts the request (as with no network: the loader rejects at once);
  * - `hangGoogle` never answers (a stalled network: the app must give up after 5 s).
  */
-import type { Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
@@ -29,6 +29,14 @@ export async function hangGoogle(page: Page): Promise<void> {
 /** Puts a key in localStorage before the page loads, as the settings panel would have. */
 export async function presetApiKey(page: Page, key: string): Promise<void> {
   await page.addInitScript((k) => localStorage.setItem('mts.googleMapsApiKey', k), key);
+}
+
+/** Opens the app with `key` saved and the stand-in served, and waits until the Google (stand-in) map is up. */
+export async function openWithGoogleStandIn(page: Page, key: string): Promise<void> {
+  await serveGoogleStandIn(page);
+  await presetApiKey(page, key);
+  await page.goto('/');
+  await expect(page.locator('#map[data-mts-provider="google"]')).toHaveCount(1);
 }
 
 /** What the stand-in records in window.__googleStandIn (see google-maps-stand-in.js). */

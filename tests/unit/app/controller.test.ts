@@ -5,7 +5,8 @@
  * mid-frame; the helmsman holds the helm meanwhile.
  */
 import { readFileSync } from 'node:fs';
-import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
+import { manualAnimationFrames } from '../helpers';
 import type { HelmView } from '../../../src/app/commands';
 import { Controller, type RunState } from '../../../src/app/controller';
 import { shipFromForm } from '../../../src/app/formScenario';
@@ -17,19 +18,7 @@ import { nullMapView } from '../../../src/map/nullMapView';
 import { runTurningTrial } from '../../../src/sim/trials/index';
 import { FIELD_DEFS } from '../../../src/ui/fieldDefs';
 
-let pending: ((t: number) => void) | null = null;
-const g = globalThis as unknown as { requestAnimationFrame: unknown; cancelAnimationFrame: unknown };
-beforeEach(() => {
-  g.requestAnimationFrame = (cb: (t: number) => void) => {
-    pending = cb;
-    return 1;
-  };
-  g.cancelAnimationFrame = () => (pending = null);
-});
-afterEach(() => {
-  delete g.requestAnimationFrame;
-  delete g.cancelAnimationFrame;
-});
+const { frame } = manualAnimationFrames();
 
 const defaults = Object.fromEntries(FIELD_DEFS.map((d) => [d.id, d.defaultValue])) as unknown as FieldValues;
 const mmgForm: FieldValues = { ...defaults, model: { type: 'mmg', preset: 'KVLCC2' } };
@@ -72,13 +61,13 @@ describe('the page controller, driven frame by frame', () => {
       });
       c.setTimeScale(50); // 1 ms of wall time = one 0.05 s step
       let nowMs = 0;
-      pending!(nowMs);
+      frame(nowMs);
       expect(c.startTrial(mmgForm, { kind: 'turning', rudderDeg: 35 })).toBe(true);
       expect(c.helm().heldBy).toBe('helmsman');
       let frames = 0;
       while (c.state === 'running') {
         nowMs += stepsPerFrame;
-        pending!(nowMs);
+        frame(nowMs);
         frames++;
         // Each frame really runs its whole size (until the trial's end).
         expect(c.currentSnapshot!.stepCount).toBe(Math.min(frames * stepsPerFrame, lastStep));

@@ -1,23 +1,10 @@
-import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { SimLoop, StallGate } from '../../../src/app/loop';
 import { World } from '../../../src/sim/world';
-import { vlccSpec } from '../helpers';
+import { manualAnimationFrames, vlccSpec } from '../helpers';
 
 // Drive the loop's requestAnimationFrame by hand: each call of `frame(ms)` is one browser frame.
-let pending: ((t: number) => void) | null = null;
-const g = globalThis as unknown as { requestAnimationFrame: unknown; cancelAnimationFrame: unknown };
-beforeEach(() => {
-  g.requestAnimationFrame = (cb: (t: number) => void) => {
-    pending = cb;
-    return 1;
-  };
-  g.cancelAnimationFrame = () => (pending = null);
-});
-afterEach(() => {
-  delete g.requestAnimationFrame;
-  delete g.cancelAnimationFrame;
-});
-const frame = (ms: number) => pending!(ms);
+const { frame } = manualAnimationFrames();
 
 function setup(scale: number) {
   const dropped: number[] = [];

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
+import { scenarioIssues } from '../helpers';
 import { readFileSync } from 'node:fs';
 import {
-  ScenarioError,
   buildWorld,
   loadScenario,
   recordedScenario,
@@ -12,15 +12,7 @@ import { degToRad } from '../../../src/sim/units';
 
 const example = readFileSync('examples/vlcc-35-turn.json', 'utf8');
 
-function issuesOf(data: unknown): string[] {
-  try {
-    validateScenario(data);
-  } catch (e) {
-    if (e instanceof ScenarioError) return [...e.issues];
-    throw e;
-  }
-  return [];
-}
+const issuesOf = scenarioIssues;
 
 function withShip(patch: Record<string, unknown>) {
   const s = JSON.parse(example);

@@ -3,14 +3,9 @@
  * messages that name the field, expanded into a pilot at buildWorld, kept by recordedScenario.
  */
 import { describe, expect, it } from 'vitest';
+import { scenarioIssues } from '../helpers';
 import { readFileSync } from 'node:fs';
-import {
-  ScenarioError,
-  buildWorld,
-  loadScenario,
-  recordedScenario,
-  validateScenario,
-} from '../../../src/io/scenario';
+import { buildWorld, loadScenario, recordedScenario, validateScenario } from '../../../src/io/scenario';
 import { HeadingPilot, RoutePilot } from '../../../src/sim/autopilot/index';
 
 const base = JSON.parse(readFileSync('examples/vlcc-35-turn.json', 'utf8'));
@@ -26,15 +21,7 @@ function scenarioWith(...autopilots: unknown[]) {
   return s;
 }
 
-function issuesOf(data: unknown): string[] {
-  try {
-    validateScenario(data);
-  } catch (e) {
-    if (e instanceof ScenarioError) return [...e.issues];
-    throw e;
-  }
-  return [];
-}
+const issuesOf = scenarioIssues;
 
 const route = {
   mode: 'route',

@@ -1,19 +1,12 @@
 import { describe, expect, it } from 'vitest';
+import { scenarioIssues } from '../helpers';
 import { readFileSync } from 'node:fs';
-import { ScenarioError, buildWorld, loadScenario, validateScenario } from '../../../src/io/scenario';
+import { buildWorld, loadScenario, validateScenario } from '../../../src/io/scenario';
 import { MAX_ISSUES_SHOWN, MAX_JSON_DEPTH, MAX_NAME_LENGTH, MAX_SHIPS } from '../../../src/io/scenarioLimits';
 
 const example = JSON.parse(readFileSync('examples/vlcc-35-turn.json', 'utf8'));
 
-function issuesOf(data: unknown): string[] {
-  try {
-    validateScenario(data);
-  } catch (e) {
-    if (e instanceof ScenarioError) return [...e.issues];
-    throw e;
-  }
-  return [];
-}
+const issuesOf = scenarioIssues;
 const withShip = (patch: Record<string, unknown>) => {
   const s = structuredClone(example);
   Object.assign(s.ships[0], patch);

@@ -1,6 +1,7 @@
 /** Scenario `traffic` / `encounters` sections: messages naming the field, expansion, land refusal, events CSV. */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { scenarioIssues } from '../helpers';
 
 import {
   ScenarioError,
@@ -16,15 +17,7 @@ import type { TrafficEvent } from '../../../src/sim/traffic/encounters';
 
 const strait = readFileSync('examples/singapore-strait-traffic.json', 'utf8');
 
-function issuesOf(data: unknown): string[] {
-  try {
-    validateScenario(data);
-  } catch (e) {
-    if (e instanceof ScenarioError) return [...e.issues];
-    throw e;
-  }
-  return [];
-}
+const issuesOf = scenarioIssues;
 
 function withTraffic(patch: Record<string, unknown>, drop: string[] = []) {
   const s = JSON.parse(strait);
