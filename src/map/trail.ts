@@ -92,6 +92,24 @@ export class Trail {
     return this.pts.length;
   }
 
+  /**
+   * Moves the whole trail by the multiple of 360° that puts its latest point within 180° of
+   * `refLngDeg` (the view's centre after the view jumped, e.g. a fit to ships across the
+   * antimeridian): a trail drawn before the jump would otherwise sit 360° away from the ships,
+   * land and markers drawn near the view. The shape is unchanged (still continuous). Returns true
+   * when it moved: the caller redraws the trail whole (and the outline at its tail).
+   */
+  moveNear(refLngDeg: number): boolean {
+    const tail = this.pts.at(-1);
+    if (!tail) return false;
+    const shift = unwrapLngDeg(tail.lng, refLngDeg) - tail.lng;
+    // unwrapLngDeg gives a multiple of 360 up to rounding: snap it to a whole number of turns
+    const k = Math.round(shift / 360);
+    if (k === 0) return false;
+    for (const p of this.pts) p.lng += k * 360;
+    return true;
+  }
+
   clear(): void {
     this.pts = [];
     this.tail = false;

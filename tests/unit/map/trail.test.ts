@@ -119,6 +119,39 @@ describe('Trail decimation', () => {
     expect(t.points[t.length - 1].lng).toBeGreaterThan(180);
   });
 
+  it('moveNear: after the view jumps more than 180°, the trail moves by 360° to the view, shape kept', () => {
+    const t = new Trail();
+    let p = { lat: -16.5, lng: 179.95 };
+    for (let i = 0; i < 200; i++) {
+      p = geo.computeOffset(p, 50, 80 + i * 0.05);
+      t.push(p.lat, p.lng, 80 + i * 0.05);
+    }
+    const before = t.points.map((q) => ({ lat: q.lat, lng: q.lng }));
+    expect(before.at(-1)!.lng).toBeGreaterThan(180); // continuous east of the antimeridian
+    // The view fitted to the ships in (−180, 180]: centred at −179.9, a 360° jump from the trail.
+    expect(t.moveNear(-179.9)).toBe(true);
+    t.points.forEach((q, i) => {
+      expect(q.lat).toBe(before[i].lat);
+      expect(q.lng).toBeCloseTo(before[i].lng - 360, 9);
+    });
+    expect(Math.abs(t.points.at(-1)!.lng - -179.9)).toBeLessThan(180);
+    // Within 180° already: nothing moves (a pan of less than half the world).
+    expect(t.moveNear(-100)).toBe(false);
+    expect(t.points.at(-1)!.lng).toBeCloseTo(before.at(-1)!.lng - 360, 9);
+    // Several turns of the world at once, and back: whole multiples of 360° (to rounding).
+    expect(t.moveNear(900)).toBe(true);
+    expect(t.points[0].lng - before[0].lng).toBeCloseTo(720, 9);
+    expect(t.moveNear(before.at(-1)!.lng)).toBe(true);
+    t.points.forEach((q, i) => expect(q.lng).toBeCloseTo(before[i].lng, 9));
+    // New points go on from the moved trail, continuously.
+    t.moveNear(-179.9);
+    const last = t.points.at(-1)!;
+    p = geo.computeOffset(p, 3000, 90);
+    t.push(p.lat, p.lng, 90);
+    expect(Math.abs(t.points.at(-1)!.lng - last.lng)).toBeLessThan(0.1);
+    expect(new Trail().moveNear(0)).toBe(false);
+  });
+
   it('places the first point near a given longitude (the map centre)', () => {
     const t = new Trail({ nearLngDeg: 180 });
     t.push(10, -179.5, 0);
