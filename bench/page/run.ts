@@ -22,6 +22,9 @@
  * per case: top functions printed, .cpuprofile files under bench-results/page/),
  * --long [HOURS] (instead of the cases: one run of --long-ships (default 10) ships at ×100 for HOURS
  * simulated hours (default 6; 36 s wall per hour), with frame time and heap per simulated hour).
+ * --world-worker (issue 10.5: after the cases, the world-host trial of bench/page/worker/cases.ts —
+ * a bench-only page with the World on the main thread or in a Worker; --ww-cases 1000x10,5000x1
+ * (default the brief's four), --ww-reps N (default 2, ABBA order), --ww-only (no app cases)).
  */
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -40,6 +43,7 @@ import {
   type BuildStartup,
   type LongFigures,
 } from './report';
+import { buildWorldHostPage, formatWorldHost, worldHostBench, WORLD_HOST_CASES } from './worker/cases';
 
 const argv = process.argv.slice(2);
 const flag = (name: string) => argv.includes(name);
@@ -49,7 +53,8 @@ const opt = (name: string): string | undefined => {
 };
 const list = (name: string, dflt: number[]) => (opt(name) ? opt(name)!.split(',').map(Number) : dflt);
 
-const SHIPS = list('--ships', [1, 10, 100, 1000, 5000]);
+const WORLD_WORKER = flag('--world-worker');
+const SHIPS = flag('--ww-only') ? [] : list('--ships', [1, 10, 100, 1000, 5000]);
 const SCALES = list('--scales', [1, 10, 100]);
 const WALL_S = Number(opt('--wall') ?? 4);
 const JSON_OUT = flag('--json');
@@ -82,6 +87,7 @@ async function main(): Promise<void> {
       stdio: ['ignore', 'ignore', 'inherit'],
     });
   }
+  if (WORLD_WORKER && measureThis && !flag('--no-build')) buildWorldHostPage(ROOT, dist);
   if (measureThis) builds.push({ label: builds.length ? 'after' : 'this', dir: dist, port: PORT });
   const servers = await Promise.all(builds.map((b) => serveDir(b.dir, b.port)));
   const launch = config.use?.launchOptions ?? {};
@@ -114,6 +120,17 @@ async function main(): Promise<void> {
       out.startup = startup;
       out.cases = cases;
       if (!JSON_OUT) process.stdout.write(formatStartup(startup) + '\n\n' + formatCases(cases) + '\n');
+      if (WORLD_WORKER && measureThis) {
+        const wwCases = opt('--ww-cases')
+          ? opt('--ww-cases')!
+              .split(',')
+              .map((c) => c.split('x').map(Number) as [number, number])
+          : WORLD_HOST_CASES;
+        const deps = { browser, port: PORT, wallS: WALL_S, frameFigures, metrics, log };
+        const worldHost = await worldHostBench(deps, wwCases, Number(opt('--ww-reps') ?? 2));
+        out.worldHost = worldHost;
+        if (!JSON_OUT) process.stdout.write('\n' + formatWorldHost(worldHost) + '\n');
+      }
     }
     out.totalWallS = Math.round((Date.now() - t0) / 1000);
     writeFileSync(join(OUT_DIR, LONG ? 'long.json' : 'last.json'), JSON.stringify(out, null, 2));
