@@ -54,6 +54,11 @@ export interface WorldHostCase extends CaseFigures {
   simLagP95S: number;
   /** Frames that drew a new snapshot. */
   freshShare: number;
+  /**
+   * Main-thread JS ms per wall s (JS/frame × frames ÷ wall s): JS/frame alone grows with the frame
+   * interval when a slow frame has more steps to run, per second it does not.
+   */
+  scriptMsPerWallS: number;
   /** Worker thread ms spent stepping per wall s (NaN for host main: it is in JS/frame). */
   workerStepMsPerWallS: number;
   /** Paused after the window: steps compared and bytes that differ from a main-thread World's. */
@@ -198,6 +203,7 @@ async function measureRun(
       encounters: { checks: 0, skipped: 0, lastCheckMs: NaN },
       host,
       rep,
+      scriptMsPerWallS: (f.scriptMsPerFrame * f.frames) / w.wallS,
       snapshotAgeP50Ms: percentile(ages, 50),
       snapshotAgeP95Ms: percentile(ages, 95),
       simLagP95S: (percentile(ages, 95) / 1000) * scale,
@@ -220,6 +226,7 @@ async function measureRun(
       error,
       host,
       rep,
+      scriptMsPerWallS: NaN,
       snapshotAgeP50Ms: NaN,
       snapshotAgeP95Ms: NaN,
       simLagP95S: NaN,
@@ -279,6 +286,7 @@ export function formatWorldHost(r: WorldHostResult): string {
     `${f1(c.snapshotAgeP50Ms)}/${f1(c.snapshotAgeP95Ms)}`,
     f2(c.simLagP95S),
     `${(100 * c.freshShare).toFixed(0)}%`,
+    f1(c.scriptMsPerWallS),
     f1(c.workerStepMsPerWallS),
     c.error
       ? 'could not run'
@@ -304,6 +312,7 @@ export function formatWorldHost(r: WorldHostResult): string {
       q('p95Ms'),
       `${(100 * median(m.map((c) => c.missedShare))).toFixed(0)}% → ${(100 * median(w.map((c) => c.missedShare))).toFixed(0)}%`,
       `${f2(median(m.map((c) => c.scriptMsPerFrame)))} → ${f2(median(w.map((c) => c.scriptMsPerFrame)))}`,
+      `${f1(median(m.map((c) => c.scriptMsPerWallS)))} → ${f1(median(w.map((c) => c.scriptMsPerWallS)))} + ${f1(median(w.map((c) => c.workerStepMsPerWallS)))}`,
       q('taskMsPerFrame'),
       `${f1(median(m.map((c) => c.achievedScale)))} → ${f1(median(w.map((c) => c.achievedScale)))}`,
     ]);
@@ -319,6 +328,7 @@ export function formatWorldHost(r: WorldHostResult): string {
         'shown age p50/p95 ms',
         'sim lag p95 s',
         'fresh frames',
+        'main JS ms/s',
         'worker step ms/s',
         'bit-identical',
       ],
@@ -334,6 +344,7 @@ export function formatWorldHost(r: WorldHostResult): string {
         'p95 ratio',
         '>20ms',
         'JS/frame ms',
+        'main JS ms/s → + worker step ms/s',
         'task/frame ratio',
         'sim s/wall s',
       ],
