@@ -11,6 +11,9 @@
  * World.columns() and transfers it to the page; the page hands buffers back once it has drawn a
  * newer one (worldWorkerProtocol.ts). With no free buffer it waits: the first buffer back is
  * filled at once with the state of that moment, so the page never draws an older state than it must.
+ * A long tick (the worker starved of CPU, then catching up hundreds of steps) also sends a snapshot
+ * every MID_TICK_PUBLISH_MS of its stepping, so the picture keeps moving while the world catches up
+ * (World.columns only reads the state: the steps and their bits are the same either way).
  */
 import { SimLoop } from './loop';
 import type { World } from '../sim/world';
@@ -22,6 +25,9 @@ import {
   type FromWorldWorker,
   type ToWorldWorker,
 } from './worldWorkerProtocol';
+
+/** Within a long tick, a snapshot at least this often (worker wall ms), when a buffer is free. */
+export const MID_TICK_PUBLISH_MS = 1000 / 60;
 
 export interface WorldHostPort {
   post(msg: FromWorldWorker, transfer?: Transferable[]): void;
@@ -39,6 +45,7 @@ export class WorldWorkerHost {
   /** Something the page has not seen yet: steps or a command since the last snapshot. */
   private dirty = false;
   private tickStartMs = 0;
+  private inTick = false;
   private stepMs = 0;
   private steps = 0;
 
@@ -46,13 +53,17 @@ export class WorldWorkerHost {
     this.loop = new SimLoop({
       beforeSteps: () => {
         this.tickStartMs = this.port.clockMs();
+        this.inTick = true;
       },
-      afterStep: () => {},
-      afterSteps: (_now, stepsRun) => {
-        if (!this.world) return;
+      afterStep: () => {
+        this.steps++;
+        this.dirty = true;
+        // tickStartMs: the tick's start, or its last snapshot's (a normal tick sends one, at its end)
+        if (this.port.clockMs() - this.tickStartMs >= MID_TICK_PUBLISH_MS) this.publish();
+      },
+      afterSteps: () => {
         this.stepMs += this.port.clockMs() - this.tickStartMs;
-        this.steps += stepsRun;
-        if (stepsRun > 0) this.dirty = true;
+        this.inTick = false;
         this.publish();
       },
       dropped: (droppedS, caughtUpS) =>
@@ -139,6 +150,12 @@ export class WorldWorkerHost {
     if (!w || !this.dirty) return;
     const buffer = this.free.pop();
     if (!buffer) return;
+    if (this.inTick) {
+      // the stepping so far in this tick; filling the buffer is not stepping
+      const t = this.port.clockMs();
+      this.stepMs += t - this.tickStartMs;
+      this.tickStartMs = t;
+    }
     const cols = w.columns(columnsOver(buffer, this.capacity, this.names));
     this.port.post(
       {
@@ -158,6 +175,7 @@ export class WorldWorkerHost {
     this.dirty = false;
     this.stepMs = 0;
     this.steps = 0;
+    if (this.inTick) this.tickStartMs = this.port.clockMs();
   }
 
   private fail(e: unknown): void {

@@ -16,7 +16,8 @@ import { degToRad } from '../../../src/sim/units';
 import type { World } from '../../../src/sim/world';
 import { benchScenario } from '../../../bench/page/scenario';
 
-// Every requestAnimationFrame of this test (the host's loop and the page's) runs on `frame(ms)`.
+// Every requestAnimationFrame of this test runs on `frame(ms)`: the host's loop AND the page's, on the
+// same frames (tests/unit/helpers.ts manualAnimationFrames keeps only the last callback, one loop).
 let pending: ((t: number) => void)[] = [];
 const g = globalThis as unknown as { requestAnimationFrame: unknown };
 beforeEach(() => {
@@ -42,12 +43,14 @@ function channel() {
   const toPage: { msg: FromWorldWorker; transfer: Transferable[] }[] = [];
   const sent: ArrayBuffer[] = [];
   const returned = new Set<ArrayBuffer>();
+  // A clock that moves 1 ms each time it is read: long ticks send snapshots mid-tick too.
+  let clock = 0;
   const host = new WorldWorkerHost({
     post: (msg, transfer = []) => {
       if (msg.type === 'snapshot') sent.push(msg.buffer);
       toPage.push({ msg, transfer });
     },
-    clockMs: () => 0,
+    clockMs: () => clock++,
   });
   const fake: WorldWorkerLike = {
     postMessage: (msg, opts) => toHost.push({ msg, transfer: opts?.transfer ?? [] }),
@@ -187,6 +190,42 @@ describe('world in a worker (issue 10.5 trial)', () => {
     host.handle({ type: 'giveBack', runId: 6, buffer: new ArrayBuffer(snapshotBytes(5)) });
     frame(31 * 50);
     expect(snaps()).toHaveLength(SNAPSHOT_BUFFERS + 1);
+  });
+
+  it('a long tick (catching up) sends a snapshot every MID_TICK_PUBLISH_MS of its stepping, a short one only at its end', () => {
+    const got: Extract<FromWorldWorker, { type: 'snapshot' }>[] = [];
+    let clock = 0;
+    let msPerRead = 0.01;
+    const host = new WorldWorkerHost({
+      post: (m) => void (m.type === 'snapshot' && got.push(m)),
+      clockMs: () => (clock += msPerRead),
+    });
+    host.handle({
+      type: 'load',
+      runId: 1,
+      scenarioJson: JSON.stringify(benchScenario(5)),
+      timeScale: 10,
+      paused: false,
+    });
+    const give = () => {
+      for (const m of got.splice(0))
+        host.handle({ type: 'giveBack', runId: 1, buffer: new ArrayBuffer(m.buffer.byteLength) });
+    };
+    frame(0);
+    give();
+    frame(1000 / 60); // ~3 fast steps: one snapshot, at the end
+    expect(got.map((m) => m.steps)).toEqual([3]);
+    give();
+    msPerRead = 1; // now each step takes ~1 ms of worker time
+    frame(1000 / 60 + 500); // 100 steps: mid-tick snapshots while the ring has buffers
+    const during = got.map((m) => m.steps);
+    expect(during).toHaveLength(SNAPSHOT_BUFFERS);
+    expect(during.every((n) => n >= 15 && n <= 20)).toBe(true);
+    const last = got.at(-1)!;
+    give(); // the rest of the tick's steps come with the first buffer back
+    expect(during.reduce((a, b) => a + b, 0) + got[0].steps).toBe(100);
+    expect(got[0].stepCount).toBe(host.currentWorld!.stepCount);
+    expect(last.stepCount).toBeLessThan(host.currentWorld!.stepCount);
   });
 
   it('a bad scenario fails the load with the schema message naming the field', async () => {
