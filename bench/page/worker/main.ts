@@ -2,7 +2,7 @@
  * Bench-only page of issue 10.5: the offline map and its traffic canvas (the app's own
  * OfflineMapView and TrafficPainter) drawing one scenario, with the World stepped either here on
  * the main thread (`?host=main`: the page's SimLoop, a ColumnarSnapshot per frame that stepped, as
- * the Controller does) or in a Web Worker (`?host=worker`: app/worldWorkerClient.ts, the latest
+ * the Controller does) or in a Web Worker (`?host=worker`: ./worldWorkerClient.ts, the latest
  * transferred snapshot drawn each frame). Nothing else differs: no charts, panels or encounter
  * monitor in either, so the figures show what moving the world off the main thread is worth.
  *
@@ -14,8 +14,8 @@ import { SimLoop } from '../../../src/app/loop';
 import { ColumnarSnapshot } from '../../../src/sim/columnarSnapshot';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
 import type { World } from '../../../src/sim/world';
-import { WorldWorkerClient } from '../../../src/app/worldWorkerClient';
-import { columnsOver, snapshotBytes } from '../../../src/app/worldWorkerProtocol';
+import { WorldWorkerClient } from './worldWorkerClient';
+import { columnsOver, snapshotBytes } from './worldWorkerProtocol';
 import { BENCH_CENTER } from '../scenario';
 
 export type WorldHost = 'main' | 'worker';

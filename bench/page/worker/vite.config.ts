@@ -4,7 +4,7 @@
  * dist-bench-page/world-worker/ beside the app the benchmark serves.
  */
 import { defineConfig } from 'vite';
-import { CSP_META } from '../../../src/security/csp';
+import { CSP_META } from '../../../src/security/csp.ts';
 
 export default defineConfig({
   root: import.meta.dirname,

@@ -9,7 +9,7 @@
  * each back once it has drawn a newer one), so a steady run allocates no buffer per frame.
  * Ship names travel once, with `loaded`.
  */
-import { WORLD_COLUMN_NAMES, type WorldColumns } from '../sim/worldColumns';
+import { WORLD_COLUMN_NAMES, type WorldColumns } from '../../../src/sim/worldColumns';
 
 /** Snapshot buffers in the ring: one being shown, one waiting to be drawn, one being filled. */
 export const SNAPSHOT_BUFFERS = 3;

@@ -1,20 +1,20 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { SimLoop } from '../../../src/app/loop';
-import { WorldWorkerHost } from '../../../src/app/worldWorkerHost';
-import { WorldWorkerClient, type WorldWorkerLike } from '../../../src/app/worldWorkerClient';
+import { SimLoop } from '../../../../../src/app/loop';
+import { WorldWorkerHost } from '../../../../../bench/page/worker/worldWorkerHost';
+import { WorldWorkerClient, type WorldWorkerLike } from '../../../../../bench/page/worker/worldWorkerClient';
 import {
   SNAPSHOT_BUFFERS,
   columnsOver,
   snapshotBytes,
   type FromWorldWorker,
   type ToWorldWorker,
-} from '../../../src/app/worldWorkerProtocol';
-import { buildWorld, loadScenario } from '../../../src/io/scenario';
-import { degToRad } from '../../../src/sim/units';
-import type { World } from '../../../src/sim/world';
-import { benchScenario } from '../../../bench/page/scenario';
+} from '../../../../../bench/page/worker/worldWorkerProtocol';
+import { buildWorld, loadScenario } from '../../../../../src/io/scenario';
+import { degToRad } from '../../../../../src/sim/units';
+import type { World } from '../../../../../src/sim/world';
+import { benchScenario } from '../../../../../bench/page/scenario';
 
 // Every requestAnimationFrame of this test runs on `frame(ms)`: the host's loop AND the page's, on the
 // same frames (tests/unit/helpers.ts manualAnimationFrames keeps only the last callback, one loop).
@@ -96,7 +96,8 @@ function stateBytes(world: World): Uint8Array[] {
   );
 }
 
-const example = (name: string) => readFileSync(join(import.meta.dirname, '../../../examples', name), 'utf8');
+const example = (name: string) =>
+  readFileSync(join(import.meta.dirname, '../../../../../examples', name), 'utf8');
 
 describe('world in a worker (issue 10.5 trial)', () => {
   const files: [string, string][] = [

@@ -15,9 +15,9 @@
  * every MID_TICK_PUBLISH_MS of its stepping, so the picture keeps moving while the world catches up
  * (World.columns only reads the state: the steps and their bits are the same either way).
  */
-import { SimLoop } from './loop';
-import type { World } from '../sim/world';
-import { buildWorld, loadScenario } from '../io/scenario';
+import { SimLoop } from '../../../src/app/loop';
+import type { World } from '../../../src/sim/world';
+import { buildWorld, loadScenario } from '../../../src/io/scenario';
 import {
   SNAPSHOT_BUFFERS,
   columnsOver,

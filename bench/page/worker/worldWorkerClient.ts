@@ -8,9 +8,9 @@
  * be read — until a newer one has been shown — so a view that keeps the last snapshot it drew
  * never reads a buffer that has gone back to the worker.
  */
-import type { ShipSnapshot, WorldSnapshot } from '../sim/ship';
-import type { WorldColumns } from '../sim/worldColumns';
-import { degToRad } from '../sim/units';
+import type { ShipSnapshot, WorldSnapshot } from '../../../src/sim/ship';
+import type { WorldColumns } from '../../../src/sim/worldColumns';
+import { degToRad } from '../../../src/sim/units';
 import { columnsOver, type FromWorldWorker, type ToWorldWorker } from './worldWorkerProtocol';
 
 type SnapshotMessage = Extract<FromWorldWorker, { type: 'snapshot' }>;
