@@ -37,6 +37,11 @@ export interface LongHour {
   heapAfterGcMB: number;
   trailVertices: number;
   chartPoints: number;
+  /** After the same GC: array-buffer backing stores and external strings (CDP Runtime.getHeapUsage
+   * backingStorageSize), which JSHeapUsedSize leaves out — typed-array columns live there. */
+  buffersAfterGcMB?: number;
+  /** Rows the page's track record holds (all ships), and the replay checkpoints kept, if exposed. */
+  recordedRows?: number;
 }
 
 export interface LongFigures {
@@ -44,6 +49,8 @@ export interface LongFigures {
   ships: number;
   scale: number;
   hours: LongHour[];
+  /** --heap-snapshots: the owner tables comparing hour 0, hour 1 and the end (heapSnapshot.ts). */
+  heapDiffs?: string[];
 }
 
 const f1 = (x: number) => (Number.isFinite(x) ? x.toFixed(1) : '—');
@@ -150,6 +157,9 @@ function linearAt(xs: number[], ys: number[], at: number): number {
   return sxx > 0 ? my + (sxy / sxx) * (at - mx) : my;
 }
 
+/** Heap after GC plus the array buffers (NaN when the build's run did not measure them). */
+const plusBuffers = (h: LongHour) => h.heapAfterGcMB + (h.buffersAfterGcMB ?? Number.NaN);
+
 /** End ÷ first-hour ratios, measured and extrapolated to 24 h (a line fitted to hours 2…end). */
 export function longRatios(l: LongFigures): Record<string, number> {
   // hour 0 (the first simulated minutes, when measured) is a separate reference: the ratios to it
@@ -176,6 +186,16 @@ export function longRatios(l: LongFigures): Record<string, number> {
     heapAfterGcAt24hOverFirst: at24('heapAfterGcMB'),
     p95EndOverHour0: zero ? last.p95Ms / zero.p95Ms : Number.NaN,
     heapAfterGcEndOverHour0: zero ? last.heapAfterGcMB / zero.heapAfterGcMB : Number.NaN,
+    heapPlusBuffersEndOverFirst: plusBuffers(last) / plusBuffers(first),
+    heapPlusBuffersEndOverHour0: zero ? plusBuffers(last) / plusBuffers(zero) : Number.NaN,
+    heapPlusBuffersAt24hOverFirst:
+      tail.length >= 2
+        ? linearAt(
+            xs,
+            tail.map((x) => plusBuffers(x)),
+            24,
+          ) / plusBuffers(first)
+        : Number.NaN,
     heapAfterGcAt24hOverHour0:
       zero && tail.length >= 2
         ? linearAt(
@@ -204,6 +224,9 @@ export function formatLong(list: LongFigures[]): string {
       f1(h.heapAfterGcMB),
       String(h.trailVertices),
       String(h.chartPoints),
+      f1(h.buffersAfterGcMB ?? Number.NaN),
+      f1(plusBuffers(h)),
+      h.recordedRows === undefined ? '—' : String(h.recordedRows),
     ]);
     const r = longRatios(l);
     parts.push(
@@ -220,12 +243,17 @@ export function formatLong(list: LongFigures[]): string {
             'heap after GC',
             'trail vertices (ship 0)',
             'chart points',
+            'array buffers',
+            'heap + buffers',
+            'recorded rows',
           ],
           rows,
         ) +
         `\nend ÷ first hour: p95 ${f2(r.p95EndOverFirst)}, heap after GC ${f2(r.heapAfterGcEndOverFirst)}, heap mean ${f2(r.heapMeanEndOverFirst)}` +
         `\nend ÷ hour 0 (the first ${HOUR0_S} simulated s): p95 ${f2(r.p95EndOverHour0)}, heap after GC ${f2(r.heapAfterGcEndOverHour0)}` +
-        `\nextrapolated to 24 h (least-squares line through hours 2…${l.hours.at(-1)?.hour ?? 0}): p95 ${f2(r.p95At24hOverFirst)}, heap after GC ${f2(r.heapAfterGcAt24hOverFirst)} (÷ hour 0: ${f2(r.heapAfterGcAt24hOverHour0)})`,
+        `\nextrapolated to 24 h (least-squares line through hours 2…${l.hours.at(-1)?.hour ?? 0}): p95 ${f2(r.p95At24hOverFirst)}, heap after GC ${f2(r.heapAfterGcAt24hOverFirst)} (÷ hour 0: ${f2(r.heapAfterGcAt24hOverHour0)})` +
+        `\nheap + array buffers after GC: end ÷ first hour ${f2(r.heapPlusBuffersEndOverFirst)}, end ÷ hour 0 ${f2(r.heapPlusBuffersEndOverHour0)}, extrapolated to 24 h ÷ first hour ${f2(r.heapPlusBuffersAt24hOverFirst)}` +
+        (l.heapDiffs?.length ? `\n\n${l.heapDiffs.join('\n\n')}` : ''),
     );
   }
   return parts.join('\n\n');

@@ -21,7 +21,9 @@
  * side in the same run, case by case), --no-build, --profile (CPU profile and allocation sampling
  * per case: top functions printed, .cpuprofile files under bench-results/page/),
  * --long [HOURS] (instead of the cases: one run of --long-ships (default 10) ships at ×100 for HOURS
- * simulated hours (default 6; 36 s wall per hour), with frame time and heap per simulated hour).
+ * simulated hours (default 6; 36 s wall per hour), with frame time and heap per simulated hour;
+ * --heap-snapshots adds heap snapshots at hour 0, hour 1 and the end, written under
+ * bench-results/page/ and compared by owner; --long-ships N for the fleet size).
  */
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -31,6 +33,7 @@ import config from '../../playwright.config';
 import { benchScenario, BENCH_CENTER } from './scenario';
 import { serveDir } from './server';
 import { firstInteractiveMs, percentile, type LongTask } from './stats';
+import { formatHeapDiff, takeHeapSnapshot, type HeapSummary } from './heapSnapshot';
 import {
   formatCases,
   formatLong,
@@ -57,6 +60,8 @@ const PROFILE = flag('--profile');
 const LONG = flag('--long');
 const LONG_HOURS = Number(opt('--long') ?? 6);
 const LONG_SHIPS = Number(opt('--long-ships') ?? 10);
+/** --long: heap snapshots at hour 0, hour 1 and the end, compared by owner (heapSnapshot.ts). */
+const HEAP_SNAPSHOTS = flag('--heap-snapshots');
 /** The measured build's port; a --before build is served on the port below it. */
 const PORT = Number(opt('--port') ?? 4299);
 const ROOT = resolve(import.meta.dirname, '../..');
@@ -488,6 +493,7 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
           (window as unknown as { __mts: { snapshot(): { tS: number } | null } }).__mts.snapshot()?.tS ?? 0,
       );
     let heapSamples: number[] = [];
+    const snapshots: { label: string; summary: HeapSummary }[] = [];
     for (let h = 0; h <= hours; h++) {
       // hour 0: the first HOUR0_S simulated seconds (the reference before anything has filled up)
       while ((await simNow()) < (h === 0 ? HOUR0_S : h * 3600)) {
@@ -504,6 +510,7 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
       for (let i = 1; i < frames.length; i += 2) intervals.push(frames[i]);
       await cdp.send('HeapProfiler.collectGarbage');
       const gcHeap = ((await metrics(cdp)).JSHeapUsedSize ?? 0) / 1048576;
+      const usage = (await cdp.send('Runtime.getHeapUsage')) as { backingStorageSize?: number };
       perHour.push({
         hour: h,
         frames: intervals.length,
@@ -520,11 +527,32 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
         chartPoints: await page.evaluate(() =>
           (window as unknown as { __mts: { chartPoints(c: string): number } }).__mts.chartPoints('heading'),
         ),
+        buffersAfterGcMB: (usage.backingStorageSize ?? Number.NaN) / 1048576,
+        recordedRows: await page.evaluate(
+          () => (window as unknown as { __mts: { recordedRows?(): number } }).__mts.recordedRows?.() ?? -1,
+        ),
       });
+      if (HEAP_SNAPSHOTS && (h === 0 || h === 1 || h === hours)) {
+        const path = join(OUT_DIR, `long-${b.label}-hour${h}.heapsnapshot`);
+        snapshots.push({ label: `hour ${h}`, summary: await takeHeapSnapshot(cdp, path) });
+        log(`  heap snapshot: ${path}`);
+      }
       heapSamples = [];
       log(`  hour ${h}: p95 ${perHour.at(-1)!.p95Ms.toFixed(1)} ms, heap after GC ${gcHeap.toFixed(1)} MB`);
     }
-    return { build: b.label, ships: n, scale: 100, hours: perHour };
+    const heapDiffs: string[] = [];
+    const [s0, s1] = snapshots;
+    const end = snapshots.at(-1);
+    if (s0 && s1) heapDiffs.push(formatHeapDiff(s0.label, s0.summary, s1.label, s1.summary));
+    if (s0 && end && end !== s1) heapDiffs.push(formatHeapDiff(s0.label, s0.summary, end.label, end.summary));
+    if (s1 && end && end !== s1) heapDiffs.push(formatHeapDiff(s1.label, s1.summary, end.label, end.summary));
+    return {
+      build: b.label,
+      ships: n,
+      scale: 100,
+      hours: perHour,
+      ...(heapDiffs.length ? { heapDiffs } : {}),
+    };
   } finally {
     await close();
   }

@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { TRAFFIC_ROWS_BUDGET, TrackRecorder } from '../../../src/app/trackRecorder';
 import { buildWorld, validateScenario, type Scenario } from '../../../src/io/scenario';
 import { TRACK_CSV_HEADER } from '../../../src/io/trackCsv';
+import { FIXTURE_RUNS, fixtureText } from './trackRecorderRuns';
 
 const root = new URL('../../../', import.meta.url);
 
@@ -38,6 +39,21 @@ function fleet(n: number): Scenario {
 }
 
 describe('TrackRecorder', () => {
+  it.each(FIXTURE_RUNS.map((f) => [f.name, f] as const))(
+    'exports byte for byte what the recorder of rows as strings exported (fixture %s)',
+    (name, f) => {
+      // fixtures/trackRecorder-*.txt: written by trackRecorderRuns.ts with the string recorder (f943114)
+      const before = readFileSync(new URL(`fixtures/trackRecorder-${name}.txt`, import.meta.url), 'utf8');
+      expect(fixtureText(f.run())).toBe(before);
+    },
+  );
+
+  it('holds a 1 s row of a ship under way in a few bytes (not a ~110-character string)', () => {
+    const rec = record(fleet(9), 1800, new TrackRecorder(1));
+    expect(rec.rowCount).toBe(10 * 1801);
+    expect(rec.byteSize / rec.rowCount).toBeLessThan(24);
+  });
+
   it('under its caps gives the CLI track CSV byte for byte (golden head-on run, 2 400 s)', () => {
     const s = headOn();
     const rec = record(s, s.durationS ?? 0, new TrackRecorder(1));
