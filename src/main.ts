@@ -480,6 +480,8 @@ declare global {
       /** The replay timeline's figures (app/replay.ts). */
       replay(): ReturnType<typeof replay.stats>;
       ktFit(): ReturnType<typeof trials.lastFit>;
+      /** Track CSV rows the run holds (bench:page --long). */
+      recordedRows(): number;
     };
   }
 }
@@ -497,6 +499,7 @@ window.__mts = {
   restoreInfo: () => restoreInfo,
   replay: () => replay.stats(),
   ktFit: () => trials.lastFit(),
+  recordedRows: () => controller.recordedRows(),
 };
 
 // The page at traffic scale (issue 9.5): Traffic table, Alarms, Selected ships, Generate traffic.

@@ -490,6 +490,11 @@ export class Controller implements SimCommands {
     return this.recording.trackCsv();
   }
 
+  /** Track CSV rows the run holds, all ships (the long-run benchmark's figure). */
+  recordedRows(): number {
+    return this.recording.trackRowCount;
+  }
+
   /** What "Export track CSV" left out to keep memory bounded (trackRecorder.ts), or null. */
   trackCsvNote(): string | null {
     return this.recording.trackCsvNote();
@@ -500,7 +505,7 @@ export class Controller implements SimCommands {
     if (!this.world || !this.scenario) return null;
     const own = this.scenario.ships[0];
     return {
-      track: this.recording.ownTrack,
+      track: this.recording.ownTrackCopy(),
       name: own.name,
       modelType: own.model.type,
       lengthM: own.lengthM,

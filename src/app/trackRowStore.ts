@@ -17,6 +17,7 @@
  * (tests/unit/app/trackRowStore.test.ts, trackRecorder.test.ts).
  */
 import { fixed, fixedWrapped } from '../io/trackCsv';
+import { Bytes, BytesReader } from './byteChunks';
 
 /** A cell: decimals, and the range it is wrapped into (fixedWrapped's), if any. */
 interface CellFormat {
@@ -80,73 +81,6 @@ export function cellInt(x: number, f: CellFormat): number {
   if (!/^-?\d+\.\d+$/.test(s)) return Number.NaN;
   const n = Number(s.replace('.', ''));
   return Math.abs(n) < MAX_INT && intText(n, f.digits) === s ? (n === 0 ? 0 : n) : Number.NaN;
-}
-
-/** Bytes in a ship's first chunk; chunks double up to MAX_CHUNK (little slack for many small ships). */
-const FIRST_CHUNK = 64;
-const MAX_CHUNK = 1 << 16;
-
-/** An append-only byte stream in chunks, read back in order. */
-class Bytes {
-  chunks: Uint8Array[] = [];
-  private cur = new Uint8Array(FIRST_CHUNK);
-  private pos = 0;
-  private total = 0;
-
-  get byteLength(): number {
-    return this.total;
-  }
-
-  /** Bytes held, with the last chunk's free space. */
-  get capacity(): number {
-    return this.chunks.reduce((a, c) => a + c.length, 0) + this.cur.length;
-  }
-
-  /** A non-negative integer below 2^53, 7 bits a byte. */
-  writeVarint(z: number): void {
-    while (z >= 128) {
-      this.byte(z % 128 | 128);
-      z = Math.floor(z / 128);
-    }
-    this.byte(z);
-  }
-
-  private byte(b: number): void {
-    if (this.pos === this.cur.length) {
-      this.chunks.push(this.cur);
-      this.cur = new Uint8Array(Math.min(MAX_CHUNK, Math.max(FIRST_CHUNK, this.total)));
-      this.pos = 0;
-    }
-    this.cur[this.pos++] = b;
-    this.total++;
-  }
-
-  /** The chunks written so far, the last one trimmed to its bytes. */
-  view(): Uint8Array[] {
-    return [...this.chunks, this.cur.subarray(0, this.pos)];
-  }
-}
-
-/** Reads a Bytes' varints back in order. */
-class BytesReader {
-  private k = 0;
-  private pos = 0;
-  constructor(private readonly chunks: Uint8Array[]) {}
-
-  readVarint(): number {
-    let z = 0;
-    let scale = 1;
-    for (;;) {
-      while (this.pos >= this.chunks[this.k].length) {
-        this.k++;
-        this.pos = 0;
-      }
-      const b = this.chunks[this.k][this.pos++];
-      z += (b & 127) * scale;
-      if (b < 128) return z;
-      scale *= 128;
-    }
-  }
 }
 
 const zigzag = (v: number) => (v >= 0 ? 2 * v : -2 * v - 1);

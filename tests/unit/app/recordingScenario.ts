@@ -1,0 +1,46 @@
+import { validateScenario, type Scenario } from '../../../src/io/scenario';
+
+/** Two ships in wind and current, turning both ways, an engine order; `own`: which one is ship 0. */
+export function recordingScenario(own: 0 | 1 = 0): Scenario {
+  const ships = [
+    {
+      name: 'Nomoto',
+      model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
+      lengthM: 320,
+      breadthM: 58,
+      speedKn: 15.5,
+      rudder: { rateDegPerS: 1.76, maxDeg: 35 },
+      start: { latDeg: 1.2, lngDeg: 103.7, headingDeg: 80 },
+      rudderCommands: [
+        { atS: 0, deg: 20 },
+        { atS: 137.3, deg: -15 },
+        { atS: 410, deg: 35 },
+      ],
+      engineCommands: [{ atS: 300, order: 'slow_ahead' }],
+    },
+    {
+      name: 'KVLCC2',
+      model: { type: 'mmg', preset: 'KVLCC2' },
+      lengthM: 320,
+      breadthM: 58,
+      speedKn: 15.5,
+      rudder: { rateDegPerS: 2.32, maxDeg: 35 },
+      start: { latDeg: 1.21, lngDeg: 103.7, headingDeg: 0 },
+      rudderCommands: [
+        { atS: 5, deg: -35 },
+        { atS: 250, deg: 10 },
+      ],
+      engineCommands: [{ atS: 200, order: 'half_ahead' }],
+    },
+  ];
+  return validateScenario({
+    version: 1,
+    name: 'recording',
+    dtS: 0.05,
+    environment: {
+      wind: { fromDeg: 250, speedKn: 20, gustKn: 6, seed: 3 },
+      current: { setDeg: 45, driftKn: 1 },
+    },
+    ships: own === 0 ? ships : [ships[1], ships[0]],
+  });
+}
