@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { ReplayIndex } from '../../../src/app/replayIndex';
+import {
+  checkpointBytes,
+  REPLAY_CHECKPOINT_BUDGET_BYTES,
+  REPLAY_CHECKPOINTS_MAX,
+  REPLAY_CHECKPOINTS_MIN,
+  ReplayIndex,
+} from '../../../src/app/replayIndex';
 import { buildWorld, validateScenario } from '../../../src/io/scenario';
 import type { World } from '../../../src/sim/world';
 import { captureCheckpoint, encodeCheckpoint } from '../../../src/sim/worldCheckpoint';
@@ -91,5 +97,59 @@ describe('ReplayIndex', () => {
     expect(shown.stepCount).toBe(index.endStep);
     index.seek(shown, -5);
     expect(shown.stepCount).toBe(0);
+  });
+
+  it('capped: thins to every other checkpoint (interval doubled) and every jump stays exact', () => {
+    const endStep = END_S / 0.05;
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 2, max: 7 }),
+        fc.array(fc.integer({ min: 0, max: endStep }), { minLength: 1, maxLength: 5 }),
+        (cap, jumps) => {
+          const ref = reference(jumps);
+          const index = new ReplayIndex(scenario, END_S, {}, EVERY_S, cap);
+          // indexed in slices: never more than the cap, always evenly spaced from step 0
+          while (!index.indexSome(2_000)) {
+            expect(index.checkpointCount).toBeLessThanOrEqual(cap);
+            expect(index.checkpointCount).toBe(Math.floor(index.indexedStep / index.everySteps) + 1);
+          }
+          // 21 checkpoints at 60 s into `cap`: the interval doubled until they fit
+          const doublings = Math.log2(index.everySteps / (EVERY_S / 0.05));
+          expect(Number.isInteger(doublings) && doublings >= 1).toBe(true);
+          expect(Math.floor(endStep / (index.everySteps / 2)) + 1).toBeGreaterThan(cap);
+          const shown = buildWorld(scenario);
+          for (const s of jumps) {
+            const n = index.seek(shown, s);
+            expect(shown.stepCount).toBe(s);
+            expect(n).toBeLessThanOrEqual(index.everySteps);
+            expect(bits(shown)).toBe(ref.get(s));
+          }
+        },
+      ),
+      { numRuns: 6 },
+    );
+  });
+
+  it('bounds the checkpoints by memory: a fleet keeps fewer, a single ship at most the maximum', () => {
+    const one = new ReplayIndex(scenario, END_S);
+    expect(one.maxCheckpoints).toBe(REPLAY_CHECKPOINTS_MAX);
+    const fleet = validateScenario({
+      ...scenario,
+      environment: undefined,
+      ships: Array.from({ length: 3000 }, (_, i) => ({
+        ...scenario.ships[0],
+        name: `S${i}`,
+        start: { ...scenario.ships[0].start, latDeg: 1 + i * 1e-3 },
+      })),
+    });
+    const big = new ReplayIndex(fleet, 10);
+    const cp = checkpointBytes(captureCheckpoint(buildWorld(fleet), { history: false }));
+    expect(cp).toBeGreaterThan(3000 * 300);
+    expect(big.maxCheckpoints).toBe(
+      Math.max(REPLAY_CHECKPOINTS_MIN, Math.floor(REPLAY_CHECKPOINT_BUDGET_BYTES / cp)),
+    );
+    expect(big.maxCheckpoints * cp).toBeLessThanOrEqual(
+      Math.max(REPLAY_CHECKPOINT_BUDGET_BYTES, REPLAY_CHECKPOINTS_MIN * cp),
+    );
   });
 });
