@@ -54,7 +54,7 @@ export async function takeHeapSnapshot(cdp: CDPSession, path: string): Promise<H
 /** Owner labels: up to this many named links, nearest first. */
 const OWNER_DEPTH = 2;
 
-export function summarizeHeapSnapshot(raw: RawSnapshot): HeapSummary {
+export function summarizeHeapSnapshot(raw: RawSnapshot, depth = OWNER_DEPTH): HeapSummary {
   const { meta } = raw.snapshot;
   const nf = meta.node_fields.length;
   const ef = meta.edge_fields.length;
@@ -125,7 +125,7 @@ export function summarizeHeapSnapshot(raw: RawSnapshot): HeapSummary {
     const links: string[] = [];
     let n = i;
     let guard = 0;
-    while (n !== 0 && links.length < OWNER_DEPTH && guard++ < 64) {
+    while (n !== 0 && links.length < depth && guard++ < 64) {
       const p = parent[n];
       if (named(p)) links.push(`${nameOf(p)}.${edgeLabel(viaEdge[n])}`);
       n = p;
