@@ -40,8 +40,11 @@ export interface LongHour {
   /** After the same GC: array-buffer backing stores and external strings (CDP Runtime.getHeapUsage
    * backingStorageSize), which JSHeapUsedSize leaves out — typed-array columns live there. */
   buffersAfterGcMB?: number;
-  /** Rows the page's track record holds (all ships), and the replay checkpoints kept, if exposed. */
+  /** Rows the page's track record holds (all ships), if the build exposes it. */
   recordedRows?: number;
+  /** Main-thread ms per frame over the hour: JS (CDP ScriptDuration) and all tasks (TaskDuration). */
+  scriptMsPerFrame?: number;
+  taskMsPerFrame?: number;
 }
 
 export interface LongFigures {
@@ -186,6 +189,11 @@ export function longRatios(l: LongFigures): Record<string, number> {
     heapAfterGcAt24hOverFirst: at24('heapAfterGcMB'),
     p95EndOverHour0: zero ? last.p95Ms / zero.p95Ms : Number.NaN,
     heapAfterGcEndOverHour0: zero ? last.heapAfterGcMB / zero.heapAfterGcMB : Number.NaN,
+    scriptPerFrameEndOverFirst:
+      (last.scriptMsPerFrame ?? Number.NaN) / (first.scriptMsPerFrame ?? Number.NaN),
+    scriptPerFrameEndOverHour0: zero
+      ? (last.scriptMsPerFrame ?? Number.NaN) / (zero.scriptMsPerFrame ?? Number.NaN)
+      : Number.NaN,
     heapPlusBuffersEndOverFirst: plusBuffers(last) / plusBuffers(first),
     heapPlusBuffersEndOverHour0: zero ? plusBuffers(last) / plusBuffers(zero) : Number.NaN,
     heapPlusBuffersAt24hOverFirst:
@@ -227,6 +235,8 @@ export function formatLong(list: LongFigures[]): string {
       f1(h.buffersAfterGcMB ?? Number.NaN),
       f1(plusBuffers(h)),
       h.recordedRows === undefined ? '—' : String(h.recordedRows),
+      f2(h.scriptMsPerFrame ?? Number.NaN),
+      f2(h.taskMsPerFrame ?? Number.NaN),
     ]);
     const r = longRatios(l);
     parts.push(
@@ -246,6 +256,8 @@ export function formatLong(list: LongFigures[]): string {
             'array buffers',
             'heap + buffers',
             'recorded rows',
+            'JS/frame',
+            'task/frame',
           ],
           rows,
         ) +
@@ -253,6 +265,7 @@ export function formatLong(list: LongFigures[]): string {
         `\nend ÷ hour 0 (the first ${HOUR0_S} simulated s): p95 ${f2(r.p95EndOverHour0)}, heap after GC ${f2(r.heapAfterGcEndOverHour0)}` +
         `\nextrapolated to 24 h (least-squares line through hours 2…${l.hours.at(-1)?.hour ?? 0}): p95 ${f2(r.p95At24hOverFirst)}, heap after GC ${f2(r.heapAfterGcAt24hOverFirst)} (÷ hour 0: ${f2(r.heapAfterGcAt24hOverHour0)})` +
         `\nheap + array buffers after GC: end ÷ first hour ${f2(r.heapPlusBuffersEndOverFirst)}, end ÷ hour 0 ${f2(r.heapPlusBuffersEndOverHour0)}, extrapolated to 24 h ÷ first hour ${f2(r.heapPlusBuffersAt24hOverFirst)}` +
+        `\nJS ms per frame: end ÷ first hour ${f2(r.scriptPerFrameEndOverFirst)}, end ÷ hour 0 ${f2(r.scriptPerFrameEndOverHour0)}` +
         (l.heapDiffs?.length ? `\n\n${l.heapDiffs.join('\n\n')}` : ''),
     );
   }

@@ -493,6 +493,7 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
           (window as unknown as { __mts: { snapshot(): { tS: number } | null } }).__mts.snapshot()?.tS ?? 0,
       );
     let heapSamples: number[] = [];
+    let m0 = await metrics(cdp);
     const snapshots: { label: string; summary: HeapSummary }[] = [];
     for (let h = 0; h <= hours; h++) {
       // hour 0: the first HOUR0_S simulated seconds (the reference before anything has filled up)
@@ -508,6 +509,9 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
       });
       const intervals: number[] = [];
       for (let i = 1; i < frames.length; i += 2) intervals.push(frames[i]);
+      // main-thread time per frame over the hour (CPU spent, less moved by a loaded machine than rAF gaps)
+      const m1 = await metrics(cdp);
+      const perFrame = (k: string) => (((m1[k] ?? 0) - (m0[k] ?? 0)) * 1000) / Math.max(1, intervals.length);
       await cdp.send('HeapProfiler.collectGarbage');
       const gcHeap = ((await metrics(cdp)).JSHeapUsedSize ?? 0) / 1048576;
       const usage = (await cdp.send('Runtime.getHeapUsage')) as { backingStorageSize?: number };
@@ -528,6 +532,8 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
           (window as unknown as { __mts: { chartPoints(c: string): number } }).__mts.chartPoints('heading'),
         ),
         buffersAfterGcMB: (usage.backingStorageSize ?? Number.NaN) / 1048576,
+        scriptMsPerFrame: perFrame('ScriptDuration'),
+        taskMsPerFrame: perFrame('TaskDuration'),
         recordedRows: await page.evaluate(
           () => (window as unknown as { __mts: { recordedRows?(): number } }).__mts.recordedRows?.() ?? -1,
         ),
@@ -538,6 +544,7 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
         log(`  heap snapshot: ${path}`);
       }
       heapSamples = [];
+      m0 = await metrics(cdp);
       log(`  hour ${h}: p95 ${perHour.at(-1)!.p95Ms.toFixed(1)} ms, heap after GC ${gcHeap.toFixed(1)} MB`);
     }
     const heapDiffs: string[] = [];
