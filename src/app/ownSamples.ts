@@ -13,7 +13,8 @@
  * bytes instead of 64. Decoding does the same arithmetic on the same doubles, so every value
  * comes back bit for bit (−0, NaN and all: tests/unit/app/ownSamples.test.ts).
  */
-import { appendSample, emptyTrack, type MutableTrack } from '../sim/trials/index';
+import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R } from '../sim/ship';
+import { emptyTrack, type MutableTrack } from '../sim/trials/index';
 import type { World } from '../sim/world';
 import { Bytes, BytesReader } from './byteChunks';
 
@@ -67,8 +68,6 @@ export class OwnSampleStore {
   private readonly kept = new Uint8Array(WIDTH);
   /** Per value, the low and high words of its XOR with its prediction. */
   private readonly xor = new Uint32Array(2 * WIDTH);
-  /** appendSample's one-sample scratch (so the values are read exactly as a trial's runner reads them). */
-  private readonly scratch = emptyTrack();
   private samples = 0;
 
   get count(): number {
@@ -80,13 +79,19 @@ export class OwnSampleStore {
     return this.bytes.capacity;
   }
 
-  /** Ship 0's sample now (the values appendSample records). */
+  /** Ship 0's sample now: the values sim/trials appendSample records, read the same way. */
   push(world: World): void {
-    const t = this.scratch;
-    for (const k of COLUMNS) t[k].length = 0;
-    appendSample(t, world, 0);
-    for (let j = 0; j < WIDTH; j++) this.sample[j] = t[COLUMNS[j]][0];
-    this.pushValues(this.sample);
+    const y = world.state(0);
+    const v = this.sample;
+    v[0] = world.tS;
+    v[1] = y[IDX_NORTH];
+    v[2] = y[IDX_EAST];
+    v[3] = y[IDX_PSI];
+    v[4] = world.speedThroughWaterMps(0);
+    v[5] = world.rudderRad(0);
+    v[6] = y[IDX_R];
+    v[7] = world.spec(0).model.driftRad(y as Float64Array);
+    this.pushValues(v);
   }
 
   /** A sample of WIDTH values in COLUMNS order. */
