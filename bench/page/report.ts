@@ -37,6 +37,14 @@ export interface LongHour {
   heapAfterGcMB: number;
   trailVertices: number;
   chartPoints: number;
+  /** After the same GC: array-buffer backing stores and external strings (CDP Runtime.getHeapUsage
+   * backingStorageSize), which JSHeapUsedSize leaves out — typed-array columns live there. */
+  buffersAfterGcMB?: number;
+  /** Rows the page's track record holds (all ships), if the build exposes it. */
+  recordedRows?: number;
+  /** Main-thread ms per frame over the hour: JS (CDP ScriptDuration) and all tasks (TaskDuration). */
+  scriptMsPerFrame?: number;
+  taskMsPerFrame?: number;
 }
 
 export interface LongFigures {
@@ -44,6 +52,8 @@ export interface LongFigures {
   ships: number;
   scale: number;
   hours: LongHour[];
+  /** --heap-snapshots: the owner tables comparing hour 0, hour 1 and the end (heapSnapshot.ts). */
+  heapDiffs?: string[];
 }
 
 const f1 = (x: number) => (Number.isFinite(x) ? x.toFixed(1) : '—');
@@ -150,6 +160,9 @@ function linearAt(xs: number[], ys: number[], at: number): number {
   return sxx > 0 ? my + (sxy / sxx) * (at - mx) : my;
 }
 
+/** Heap after GC plus the array buffers (NaN when the build's run did not measure them). */
+const plusBuffers = (h: LongHour) => h.heapAfterGcMB + (h.buffersAfterGcMB ?? Number.NaN);
+
 /** End ÷ first-hour ratios, measured and extrapolated to 24 h (a line fitted to hours 2…end). */
 export function longRatios(l: LongFigures): Record<string, number> {
   // hour 0 (the first simulated minutes, when measured) is a separate reference: the ratios to it
@@ -176,6 +189,21 @@ export function longRatios(l: LongFigures): Record<string, number> {
     heapAfterGcAt24hOverFirst: at24('heapAfterGcMB'),
     p95EndOverHour0: zero ? last.p95Ms / zero.p95Ms : Number.NaN,
     heapAfterGcEndOverHour0: zero ? last.heapAfterGcMB / zero.heapAfterGcMB : Number.NaN,
+    scriptPerFrameEndOverFirst:
+      (last.scriptMsPerFrame ?? Number.NaN) / (first.scriptMsPerFrame ?? Number.NaN),
+    scriptPerFrameEndOverHour0: zero
+      ? (last.scriptMsPerFrame ?? Number.NaN) / (zero.scriptMsPerFrame ?? Number.NaN)
+      : Number.NaN,
+    heapPlusBuffersEndOverFirst: plusBuffers(last) / plusBuffers(first),
+    heapPlusBuffersEndOverHour0: zero ? plusBuffers(last) / plusBuffers(zero) : Number.NaN,
+    heapPlusBuffersAt24hOverFirst:
+      tail.length >= 2
+        ? linearAt(
+            xs,
+            tail.map((x) => plusBuffers(x)),
+            24,
+          ) / plusBuffers(first)
+        : Number.NaN,
     heapAfterGcAt24hOverHour0:
       zero && tail.length >= 2
         ? linearAt(
@@ -204,6 +232,11 @@ export function formatLong(list: LongFigures[]): string {
       f1(h.heapAfterGcMB),
       String(h.trailVertices),
       String(h.chartPoints),
+      f1(h.buffersAfterGcMB ?? Number.NaN),
+      f1(plusBuffers(h)),
+      h.recordedRows === undefined ? '—' : String(h.recordedRows),
+      f2(h.scriptMsPerFrame ?? Number.NaN),
+      f2(h.taskMsPerFrame ?? Number.NaN),
     ]);
     const r = longRatios(l);
     parts.push(
@@ -220,12 +253,20 @@ export function formatLong(list: LongFigures[]): string {
             'heap after GC',
             'trail vertices (ship 0)',
             'chart points',
+            'array buffers',
+            'heap + buffers',
+            'recorded rows',
+            'JS/frame',
+            'task/frame',
           ],
           rows,
         ) +
         `\nend ÷ first hour: p95 ${f2(r.p95EndOverFirst)}, heap after GC ${f2(r.heapAfterGcEndOverFirst)}, heap mean ${f2(r.heapMeanEndOverFirst)}` +
         `\nend ÷ hour 0 (the first ${HOUR0_S} simulated s): p95 ${f2(r.p95EndOverHour0)}, heap after GC ${f2(r.heapAfterGcEndOverHour0)}` +
-        `\nextrapolated to 24 h (least-squares line through hours 2…${l.hours.at(-1)?.hour ?? 0}): p95 ${f2(r.p95At24hOverFirst)}, heap after GC ${f2(r.heapAfterGcAt24hOverFirst)} (÷ hour 0: ${f2(r.heapAfterGcAt24hOverHour0)})`,
+        `\nextrapolated to 24 h (least-squares line through hours 2…${l.hours.at(-1)?.hour ?? 0}): p95 ${f2(r.p95At24hOverFirst)}, heap after GC ${f2(r.heapAfterGcAt24hOverFirst)} (÷ hour 0: ${f2(r.heapAfterGcAt24hOverHour0)})` +
+        `\nheap + array buffers after GC: end ÷ first hour ${f2(r.heapPlusBuffersEndOverFirst)}, end ÷ hour 0 ${f2(r.heapPlusBuffersEndOverHour0)}, extrapolated to 24 h ÷ first hour ${f2(r.heapPlusBuffersAt24hOverFirst)}` +
+        `\nJS ms per frame: end ÷ first hour ${f2(r.scriptPerFrameEndOverFirst)}, end ÷ hour 0 ${f2(r.scriptPerFrameEndOverHour0)}` +
+        (l.heapDiffs?.length ? `\n\n${l.heapDiffs.join('\n\n')}` : ''),
     );
   }
   return parts.join('\n\n');
