@@ -177,6 +177,19 @@ export function replaySource(
   if (rec && rec.stepCount > 0) return { scenario: rec.scenario, endS: rec.stepCount * rec.scenario.dtS };
   if (!loaded) return null;
   // A file without a duration: to ten minutes after its last command.
-  const last = Math.max(0, ...loaded.ships.flatMap((s) => s.rudderCommands.map((r) => r.atS)));
-  return { scenario: loaded, endS: loaded.durationS ?? last + 600 };
+  return { scenario: loaded, endS: loaded.durationS ?? lastCommandS(loaded) + 600 };
+}
+
+/**
+ * The time of a scenario's last scheduled command, rudder or engine (a stopping trial's last order
+ * is an engine command), s; 0 without any. A loop, not Math.max(...spread): a big fleet's
+ * commands would overflow the call's argument list.
+ */
+export function lastCommandS(scenario: Scenario): number {
+  let last = 0;
+  for (const s of scenario.ships) {
+    for (const c of s.rudderCommands) if (c.atS > last) last = c.atS;
+    for (const c of s.engineCommands ?? []) if (c.atS > last) last = c.atS;
+  }
+  return last;
 }
