@@ -5,8 +5,10 @@
 import './ui/layout.css';
 import { Controller, INVALID_INPUTS_MESSAGE, type LoadedState, type RunState } from './app/controller';
 import { DEFAULT_DT_S } from './app/defaults';
-import { clearSavedRun, loadSession, saveSession } from './app/session';
-import { SessionCheckpoints, pilotRouteDeg, restoreRun, type RestoreInfo } from './app/runRestore';
+import { clearSavedRun, loadSession } from './app/session';
+import { pilotRouteDeg, recordedAtCheckpoint, restoreRun, type RestoreInfo } from './app/runRestore';
+import { openRunStore } from './app/runStore';
+import { SessionSaver, newSessionKey, type SaveStats } from './app/sessionSaver';
 
 import { createCharts } from './charts/chartsPanel';
 import { scenarioToJson, ScenarioError } from './io/scenario';
@@ -399,9 +401,22 @@ mountSettingsPanel($('settings'), {
   },
 });
 
-// Restore what a reload would otherwise lose: the inputs and the run.
+// Restore what a reload would otherwise lose: the inputs and the run (its checkpoint in IndexedDB,
+// read while the map is being made; or, where IndexedDB could not be used, in localStorage).
 const saved = loadSession(localStorage);
+const runStore = openRunStore();
+runStore.catch(() => {}); // the saver says why, once, when there is a run to save
+const storedRead = saved?.stored
+  ? runStore.then(async (store) => {
+      const t0 = performance.now();
+      const cp = await store.get(saved.stored!.key);
+      return { cp, readMs: performance.now() - t0 };
+    })
+  : null;
+storedRead?.catch(() => {});
 let restoreInfo: RestoreInfo | null = null;
+/** True until the saved run is restored (or found not restorable): no save overwrites it before. */
+let restoring = true;
 if (saved) {
   form.restoreTexts(saved.texts);
   if (saved.timeScale) controller.setTimeScale(saved.timeScale);
@@ -411,25 +426,34 @@ toolbar.setState(controller.state, form.isValid(), form.problem());
 const formCommandDeg = form.value('rudderCommandDeg');
 if (formCommandDeg !== null) controller.setRudderCommandDeg(formCommandDeg, 'form');
 
-void createMapView($('map'), mapOptions(loadMapSettings())).then((r) => {
-  attachMap(r);
-  if (saved?.run && saved.run.stepCount > 0) {
+void createMapView($('map'), mapOptions(loadMapSettings()))
+  .then(async (r) => {
+    attachMap(r);
     try {
-      const s = saved.run.scenario;
-      controller.queue.replace(s.ships.slice(1));
-      restoreInfo = restoreRun(controller, s, saved.run.stepCount, saved.run.checkpoint);
-      showRestoredRoute();
-      notify(
-        `Restored your run at t = ${controller.currentSnapshot?.tS.toFixed(1)} s. Press Resume to go on.${restoreInfo.note}`,
-      );
+      let readMs: number | undefined;
+      let run = saved?.run;
+      if (storedRead) {
+        const got = await storedRead;
+        readMs = got.readMs;
+        run = { scenario: recordedAtCheckpoint(got.cp), stepCount: got.cp.stepCount, checkpoint: got.cp };
+      }
+      if (run && run.stepCount > 0) {
+        const s = run.scenario;
+        controller.queue.replace(s.ships.slice(1));
+        restoreInfo = { ...restoreRun(controller, s, run.stepCount, run.checkpoint), readMs };
+        showRestoredRoute();
+        notify(
+          `Restored your run at t = ${controller.currentSnapshot?.tS.toFixed(1)} s. Press Resume to go on.${restoreInfo.note}`,
+        );
+      }
     } catch (e) {
       notify(
         `Your previous run could not be restored (${(e as Error).message}); your inputs are kept.`,
         'error',
       );
     }
-  }
-});
+  })
+  .finally(() => (restoring = false));
 
 controls = mountControls($('controls'), controller, localStorage);
 const trials = mountTrialPanel($('trials'), {
@@ -438,18 +462,24 @@ const trials = mountTrialPanel($('trials'), {
   notify,
 });
 
-const sessionCheckpoints = new SessionCheckpoints();
+// The session: texts in localStorage, the run's checkpoint in IndexedDB under this page's key
+// (app/sessionSaver.ts; localStorage alone, said once, where IndexedDB cannot be used).
+const sessionSaver = new SessionSaver({
+  storage: localStorage,
+  store: runStore,
+  key: newSessionKey(),
+  notify,
+});
+const sessionRun = {
+  get world() {
+    return controller.currentWorld;
+  },
+  checkpoint: () => controller.checkpoint(),
+  recorded: () => controller.recorded(),
+};
 function persist(leaving = false): void {
-  const rec = controller.recorded();
-  // With the recorded run, its last checkpoint (runRestore.ts): a reload replays only what came after it.
-  const checkpoint = sessionCheckpoints.forSave(
-    rec ? controller.currentWorld : null,
-    () => controller.checkpoint(),
-    performance.now(),
-    leaving,
-  );
-  const run = rec ? { ...rec, ...(checkpoint ? { checkpoint } : {}) } : undefined;
-  saveSession(localStorage, { texts: form.texts(), run, timeScale: controller.timeScale });
+  if (restoring) return;
+  sessionSaver.save(form.texts(), controller.timeScale, sessionRun, leaving);
 }
 
 /** The page's own autopilot came back on a route: show that route on the map and in the panel again. */
@@ -459,6 +489,8 @@ function showRestoredRoute(): void {
   if (route) autopilot.setRoute(route);
 }
 window.setInterval(persist, 2000);
+// IndexedDB writes finish later: write on hidden (the last moment a write reliably completes,
+// then the tab may be discarded) and on pagehide; an unfinished one leaves the last periodic save.
 window.addEventListener('pagehide', () => persist(true));
 document.addEventListener('visibilitychange', () => {
   if (document.visibilityState === 'hidden') persist(true);
@@ -477,6 +509,8 @@ declare global {
       trialResult(): ReturnType<typeof trials.lastResult>;
       /** How the last reload restored the run (runRestore.ts), or null. */
       restoreInfo(): RestoreInfo | null;
+      /** What the session's last save did (app/sessionSaver.ts). */
+      sessionSave(): SaveStats;
       /** The replay timeline's figures (app/replay.ts). */
       replay(): ReturnType<typeof replay.stats>;
       ktFit(): ReturnType<typeof trials.lastFit>;
@@ -495,6 +529,7 @@ window.__mts = {
   charts,
   trialResult: () => trials.lastResult(),
   restoreInfo: () => restoreInfo,
+  sessionSave: () => sessionSaver.stats(),
   replay: () => replay.stats(),
   ktFit: () => trials.lastFit(),
 };

@@ -12,19 +12,23 @@ import type { LatLngDeg } from '../geo/geodesy';
 import { RoutePilot } from '../sim/autopilot/index';
 import { radToDeg } from '../sim/units';
 import type { World } from '../sim/world';
+import { restoreCheckpoint } from '../sim/worldCheckpoint';
 import {
-  captureCheckpoint,
-  decodeCheckpoint,
-  encodeCheckpoint,
-  restoreCheckpoint,
-} from '../sim/worldCheckpoint';
+  decodePackedCheckpoint,
+  packCheckpoint,
+  unpackCheckpoint,
+  type PackedCheckpoint,
+} from '../sim/packedCheckpoint';
 
 export interface RunCheckpoint {
   /** The scenario the run was built from (not its recorded form: the histories are in `data`). */
   readonly scenario: Scenario;
   readonly stepCount: number;
-  /** encodeCheckpoint's text, with the command histories. */
-  readonly data: string;
+  /**
+   * The world's state with the command histories, packed into typed arrays (sim/packedCheckpoint.ts):
+   * cheap to take, handed to IndexedDB as it is (session.ts), encoded as JSON only for localStorage.
+   */
+  readonly data: PackedCheckpoint;
   readonly autopilotOn: boolean;
   readonly manualDegBeforePilot: number;
 }
@@ -38,7 +42,7 @@ export function takeRunCheckpoint(
   return {
     scenario,
     stepCount: world.stepCount,
-    data: encodeCheckpoint(captureCheckpoint(world)),
+    data: packCheckpoint(world),
     autopilotOn,
     manualDegBeforePilot,
   };
@@ -81,20 +85,44 @@ export function restoredWorld(
   options: BuildOptions = {},
 ): World {
   const world = buildWorld(resumeScenario(recorded, cp.scenario, stepCount), options);
-  restoreCheckpoint(world, decodeCheckpoint(cp.data));
+  restoreCheckpoint(world, unpackCheckpoint(cp.data));
   return world;
 }
 
-/** A stored checkpoint read back (a session from localStorage), or null if it is not one. */
+/**
+ * The run of a checkpoint as recorded up to it, for restoreRun when the checkpoint is all there is
+ * (IndexedDB keeps no recorded scenario: the command histories are in the checkpoint): the run's
+ * own scenario with its scheduled commands up to the checkpoint's time — resumeScenario adds the
+ * later ones back, and the checkpoint's histories replace the rest.
+ */
+export function recordedAtCheckpoint(cp: RunCheckpoint): Scenario {
+  const s = cp.scenario;
+  const endS = cp.stepCount * s.dtS + s.dtS * 1e-6;
+  return {
+    ...s,
+    ships: s.ships.map((ship) => ({
+      ...ship,
+      rudderCommands: ship.rudderCommands.filter((c) => c.atS <= endS),
+      ...(ship.engineCommands ? { engineCommands: ship.engineCommands.filter((c) => c.atS <= endS) } : {}),
+    })),
+  };
+}
+
+/**
+ * A stored checkpoint read back, or null if it is not one: from localStorage `data` is
+ * encodePackedCheckpoint's text, from IndexedDB the packed arrays themselves (checked in full
+ * when restored: unpackCheckpoint).
+ */
 export function parseRunCheckpoint(raw: unknown): RunCheckpoint | null {
   if (typeof raw !== 'object' || raw === null) return null;
   const r = raw as Partial<Record<keyof RunCheckpoint, unknown>>;
-  if (typeof r.data !== 'string' || typeof r.stepCount !== 'number' || !(r.stepCount >= 0)) return null;
+  if (typeof r.stepCount !== 'number' || !(r.stepCount >= 0)) return null;
+  if (typeof r.data !== 'string' && (typeof r.data !== 'object' || r.data === null)) return null;
   try {
     return {
       scenario: validateScenario(r.scenario),
       stepCount: Math.floor(r.stepCount),
-      data: r.data,
+      data: typeof r.data === 'string' ? decodePackedCheckpoint(r.data) : (r.data as PackedCheckpoint),
       autopilotOn: r.autopilotOn === true,
       manualDegBeforePilot: typeof r.manualDegBeforePilot === 'number' ? r.manualDegBeforePilot : 0,
     };
@@ -119,6 +147,8 @@ export interface RestoreInfo {
   readonly replayedSteps: number;
   /** Said after "Restored your run …" when something is worth knowing ("" otherwise). */
   readonly note: string;
+  /** Reading the checkpoint from IndexedDB, ms (while the map was being made), if it came from there. */
+  readonly readMs?: number;
 }
 
 /**
@@ -156,8 +186,6 @@ export function restoreRun(
   return { ms: t1 - t0, atMs: t1, fromCheckpoint: false, replayedSteps: stepCount, note };
 }
 
-/** A checkpoint longer than this (characters) is not kept: it would not fit in localStorage. */
-export const MAX_SESSION_CHECKPOINT_CHARS = 4_000_000;
 /** Checkpoints for the session take at most this share of the main thread's time. */
 const CHECKPOINT_TIME_SHARE = 0.02;
 
@@ -165,7 +193,7 @@ const CHECKPOINT_TIME_SHARE = 0.02;
  * Which checkpoint the session saves with the run: a fresh one every save (2 s) while that is
  * cheap; for a big fleet no more often than keeps its cost within CHECKPOINT_TIME_SHARE of the
  * time — between two, the session keeps the last one of the same run, and a reload replays the
- * recorded commands after it. One that would not fit in the storage is not kept.
+ * recorded commands after it. (Whether it fits in the storage is session.ts's to say.)
  */
 export class SessionCheckpoints {
   private last: { world: World; cp: RunCheckpoint } | null = null;
@@ -194,7 +222,7 @@ export class SessionCheckpoints {
       const cp = take();
       this.costMs = performance.now() - t0;
       this.nextAtMs = nowMs + Math.max(2000, this.costMs / CHECKPOINT_TIME_SHARE);
-      this.last = cp && cp.data.length <= MAX_SESSION_CHECKPOINT_CHARS ? { world, cp } : null;
+      this.last = cp ? { world, cp } : null;
     }
     return this.last?.cp ?? null;
   }

@@ -210,12 +210,15 @@ function captureFields(v: unknown): PlainData | undefined {
   return undefined; // functions, undefined: not data
 }
 
+/** Keys never restored from stored data: they would reach a prototype, not a field. */
+export const UNSAFE_KEYS: ReadonlySet<string> = new Set(['__proto__', 'constructor', 'prototype']);
+
 function cloneData(d: PlainData): PlainData {
   if (d instanceof Float64Array) return d.slice();
   if (Array.isArray(d)) return d.map(cloneData);
   if (d !== null && typeof d === 'object') {
     const out: PlainRecord = {};
-    for (const [k, x] of Object.entries(d)) out[k] = cloneData(x);
+    for (const [k, x] of Object.entries(d)) if (!UNSAFE_KEYS.has(k)) out[k] = cloneData(x);
     return out;
   }
   return d;
@@ -224,13 +227,21 @@ function cloneData(d: PlainData): PlainData {
 const isRecord = (v: unknown): v is Record<string, unknown> =>
   v !== null && typeof v === 'object' && !Array.isArray(v) && !(v instanceof Float64Array);
 
-/** Writes `data` into `target` field by field: nested objects in place, everything else replaced. */
+/**
+ * Writes `data` into `target` field by field: nested objects in place, everything else replaced;
+ * a field already equal is left alone. Only the target's own data fields, as a pilot just built
+ * has them: a stored key that is not one of them (`__proto__`, `constructor`, a name no pilot
+ * has) is ignored — it would reach a prototype, or add what the pilot does not read.
+ */
 function restoreFields(target: Record<string, unknown>, data: PlainRecord): void {
-  for (const [k, d] of Object.entries(data)) {
+  for (const k of Object.keys(data)) {
+    if (UNSAFE_KEYS.has(k) || !Object.hasOwn(target, k)) continue;
+    const d = data[k];
     const cur = target[k];
+    if (typeof cur === 'function') continue;
     if (cur instanceof Float64Array && d instanceof Float64Array && cur.length === d.length) cur.set(d);
     else if (isRecord(cur) && isRecord(d)) restoreFields(cur, d as PlainRecord);
-    else target[k] = cloneData(d);
+    else if (!sameData(cur as PlainData, d)) target[k] = cloneData(d);
   }
 }
 
@@ -280,34 +291,55 @@ function tagNumber(x: number): { $num: string } | number {
 
 const TAGGED: Record<string, number> = { NaN: NaN, Infinity: Infinity, '-Infinity': -Infinity, '-0': -0 };
 
-/** The checkpoint as JSON text, exact (see the header). */
-export function encodeCheckpoint(cp: WorldCheckpoint): string {
-  return JSON.stringify(cp, (_key, value: unknown) => {
-    if (value instanceof Float64Array)
-      return { $f64: toBase64(new Uint8Array(value.buffer, value.byteOffset, value.byteLength)) };
+const bytesOf = (v: ArrayBufferView): string =>
+  toBase64(new Uint8Array(v.buffer, v.byteOffset, v.byteLength));
+
+/**
+ * Plain data (a checkpoint, packed or not) as JSON text, exact: Float64Array, Int32Array and
+ * Uint8Array as base64 of their bytes, the numbers JSON cannot hold tagged.
+ */
+export function encodeData(data: unknown): string {
+  return JSON.stringify(data, (_key, value: unknown) => {
+    if (value instanceof Float64Array) return { $f64: bytesOf(value) };
+    if (value instanceof Int32Array) return { $i32: bytesOf(value) };
+    if (value instanceof Uint8Array) return { $u8: bytesOf(value) };
     if (typeof value === 'number') return tagNumber(value);
     return value;
   });
 }
 
-/** A checkpoint from encodeCheckpoint's text; throws CheckpointError naming what is wrong. */
-export function decodeCheckpoint(text: string): WorldCheckpoint {
-  let raw: unknown;
+/** encodeData's text read back; throws CheckpointError naming what is wrong. */
+export function decodeData(text: string): unknown {
   try {
-    raw = JSON.parse(text, (_key, value: unknown) => {
-      if (isRecord(value) && typeof value.$f64 === 'string') {
+    return JSON.parse(text, (_key, value: unknown) => {
+      if (!isRecord(value)) return value;
+      if (typeof value.$f64 === 'string') {
         const bytes = fromBase64(value.$f64);
         if (bytes.length % 8 !== 0) throw new CheckpointError('bad Float64Array data');
         return new Float64Array(bytes.buffer, bytes.byteOffset, bytes.length / 8);
       }
-      if (isRecord(value) && typeof value.$num === 'string' && value.$num in TAGGED)
-        return TAGGED[value.$num];
+      if (typeof value.$i32 === 'string') {
+        const bytes = fromBase64(value.$i32);
+        if (bytes.length % 4 !== 0) throw new CheckpointError('bad Int32Array data');
+        return new Int32Array(bytes.buffer, bytes.byteOffset, bytes.length / 4);
+      }
+      if (typeof value.$u8 === 'string') return fromBase64(value.$u8);
+      if (typeof value.$num === 'string' && value.$num in TAGGED) return TAGGED[value.$num];
       return value;
     });
   } catch (e) {
     throw e instanceof CheckpointError ? e : new CheckpointError(`not a checkpoint: ${(e as Error).message}`);
   }
-  return checkShape(raw);
+}
+
+/** The checkpoint as JSON text, exact (see the header). */
+export function encodeCheckpoint(cp: WorldCheckpoint): string {
+  return encodeData(cp);
+}
+
+/** A checkpoint from encodeCheckpoint's text; throws CheckpointError naming what is wrong. */
+export function decodeCheckpoint(text: string): WorldCheckpoint {
+  return checkShape(decodeData(text));
 }
 
 function checkShape(raw: unknown): WorldCheckpoint {

@@ -5,6 +5,7 @@
  * grows with the length, the checkpoint restore does not; both give the same bits. And the
  * page's own autopilot (mode, route, inner state) comes back with the run.
  */
+import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
 import { fill, openApp, snapshot, waitForSimTime } from './page-helpers';
 
@@ -12,6 +13,7 @@ const KEY = 'mts.session.v1';
 
 interface Info {
   ms: number;
+  readMs?: number;
   atMs: number;
   fromCheckpoint: boolean;
   replayedSteps: number;
@@ -25,15 +27,31 @@ async function reloadAndRestore(page: Page): Promise<Info> {
   return (await page.evaluate(() => window.__mts.restoreInfo())) as Info;
 }
 
+/** The run so far as Save scenario writes it. */
+async function savedScenario(page: Page): Promise<unknown> {
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'Save scenario' }).click();
+  const text = await readFile((await (await download).path())!, 'utf8');
+  return JSON.parse(text);
+}
+
+/** Polls until the page has written a checkpoint of step `steps` to IndexedDB (it saves every 2 s). */
+async function checkpointWritten(page: Page, steps: number): Promise<void> {
+  await expect
+    .poll(() => page.evaluate(() => window.__mts.sessionSave().writtenStepCount), { timeout: 60_000 })
+    .toBe(steps);
+}
+
 /**
- * The run's session rewritten as a long run (no checkpoint: the old way, replayed from t = 0),
- * handed to the next page load (the page itself saves its session every 2 s and on leaving).
+ * The run's session rewritten as a long run in localStorage (no checkpoint: the old way, replayed
+ * from t = 0), handed to the next page load (the page itself saves its session every 2 s and on leaving).
  */
-async function longSession(page: Page, hours: number): Promise<void> {
+async function longSession(page: Page, hours: number, scenario: unknown): Promise<void> {
   await page.evaluate(
-    ({ key, hours }) => {
+    ({ key, hours, scenario }) => {
       const s = JSON.parse(localStorage.getItem(key)!);
-      const sc = s.run.scenario;
+      delete s.stored;
+      const sc = scenario as { dtS: number; durationS: number; ships: { rudderCommands: unknown[] }[] };
       const steps = Math.round((hours * 3600) / sc.dtS);
       // A driven run: a rudder command every 20 min, alternating.
       sc.ships[0].rudderCommands = Array.from({ length: hours * 3 }, (_, k) => ({
@@ -44,7 +62,7 @@ async function longSession(page: Page, hours: number): Promise<void> {
       s.run = { scenario: sc, stepCount: steps };
       sessionStorage.setItem('inject-session', JSON.stringify(s));
     },
-    { key: KEY, hours },
+    { key: KEY, hours, scenario },
   );
 }
 
@@ -61,24 +79,25 @@ test('a reload restores a long run from its checkpoint in constant time, exactly
   await page.getByRole('button', { name: 'Start' }).click();
   await waitForSimTime(page, 1);
   await page.getByRole('button', { name: 'Pause' }).click();
-  await expect
-    .poll(() => page.evaluate((k) => !!JSON.parse(localStorage.getItem(k) ?? '{}').run, KEY))
-    .toBe(true);
+  const paused = await snapshot(page);
+  await checkpointWritten(page, paused.stepCount);
+  // In IndexedDB; localStorage holds only a pointer to it.
+  expect(await page.evaluate((k) => JSON.parse(localStorage.getItem(k)!).run, KEY)).toBeUndefined();
+  const scenario = await savedScenario(page);
   const figures: string[] = [];
   const restored: number[] = [];
   for (const hours of [2, 6]) {
-    await longSession(page, hours);
+    await longSession(page, hours, scenario);
     const replay = await reloadAndRestore(page);
     expect(replay.fromCheckpoint).toBe(false);
     const byReplay = await snapshot(page);
     expect(byReplay.tS).toBeCloseTo(hours * 3600, 6);
-    // The page saves the session (with its checkpoint) every 2 s.
-    await expect
-      .poll(() => page.evaluate((k) => !!JSON.parse(localStorage.getItem(k)!).run.checkpoint, KEY))
-      .toBe(true);
+    // The page saves the session (with its checkpoint, in IndexedDB) every 2 s.
+    await checkpointWritten(page, byReplay.stepCount);
     const size = await page.evaluate((k) => localStorage.getItem(k)!.length, KEY);
     const fromCheckpoint = await reloadAndRestore(page);
     expect(fromCheckpoint.fromCheckpoint).toBe(true);
+    expect(fromCheckpoint.readMs).toBeGreaterThan(0);
     expect(fromCheckpoint.replayedSteps).toBe(0);
     const byCheckpoint = await snapshot(page);
     // The same bits as the full replay.
@@ -91,7 +110,8 @@ test('a reload restores a long run from its checkpoint in constant time, exactly
     restored.push(fromCheckpoint.ms);
     figures.push(
       `${hours} h run: replay from t = 0 ${replay.ms.toFixed(0)} ms, from the checkpoint ${fromCheckpoint.ms.toFixed(1)} ms ` +
-        `(restored ${fromCheckpoint.atMs.toFixed(0)} ms after navigation start; session ${size} chars)`,
+        `+ ${fromCheckpoint.readMs!.toFixed(1)} ms reading it from IndexedDB ` +
+        `(restored ${fromCheckpoint.atMs.toFixed(0)} ms after navigation start; localStorage ${size} chars)`,
     );
   }
   console.log(figures.join('\n'));
@@ -134,15 +154,16 @@ test('the own autopilot comes back with the run: its route, where it was on it, 
   await expect(page.getByRole('button', { name: 'Resume' })).toBeVisible();
   const before = await snapshot(page);
   await expect(status(page)).toContainText('Route: to waypoint 1 of 2');
-  const statusBefore = await status(page).textContent();
+  // The panel refreshes every 250 ms: read it once it shows the paused state (it stops changing).
   await expect
-    .poll(() =>
-      page.evaluate(
-        ({ k, steps }) => JSON.parse(localStorage.getItem(k)!).run?.checkpoint?.stepCount === steps,
-        { k: KEY, steps: before.stepCount },
-      ),
-    )
+    .poll(async () => {
+      const t = await status(page).textContent();
+      await page.waitForTimeout(300);
+      return t === (await status(page).textContent());
+    })
     .toBe(true);
+  const statusBefore = await status(page).textContent();
+  await checkpointWritten(page, before.stepCount);
 
   const info = await reloadAndRestore(page);
   expect(info.fromCheckpoint).toBe(true);
@@ -181,14 +202,7 @@ test('the engine order and the environment come back with the run', async ({ pag
   await page.getByRole('button', { name: 'Pause' }).click();
   await expect(page.getByRole('button', { name: 'Resume' })).toBeVisible();
   const before = await snapshot(page);
-  await expect
-    .poll(() =>
-      page.evaluate(
-        ({ k, steps }) => JSON.parse(localStorage.getItem(k)!).run?.checkpoint?.stepCount === steps,
-        { k: KEY, steps: before.stepCount },
-      ),
-    )
-    .toBe(true);
+  await checkpointWritten(page, before.stepCount);
   const info = await reloadAndRestore(page);
   expect(info.fromCheckpoint).toBe(true);
   const after = await snapshot(page);

@@ -12,6 +12,7 @@ import { loadSession, saveSession } from '../../../src/app/session';
 import { buildWorld, recordedScenario, validateScenario, type Scenario } from '../../../src/io/scenario';
 import { degToRad } from '../../../src/sim/units';
 import type { World } from '../../../src/sim/world';
+import type { PackedCheckpoint } from '../../../src/sim/packedCheckpoint';
 
 /** A file with commands before and after the reload point (t = 200 s). */
 const own = validateScenario({
@@ -110,7 +111,7 @@ describe('restoring the page run from a checkpoint', () => {
     const bad: RunCheckpoint = {
       scenario: own,
       stepCount: 10,
-      data: '{}',
+      data: {} as PackedCheckpoint,
       autopilotOn: false,
       manualDegBeforePilot: 0,
     };
@@ -132,11 +133,13 @@ describe('restoring the page run from a checkpoint', () => {
     const roomy = memoryStorage();
     expect(saveSession(roomy, { texts: {}, run })).toBe('all');
     const back = loadSession(roomy)!.run!.checkpoint!;
-    expect(back.data).toBe(cp.data);
+    expect(back.data).toEqual(cp.data);
     expect(back.autopilotOn).toBe(true);
     expect(back.manualDegBeforePilot).toBe(7);
-    const tight = memoryStorage(JSON.stringify({ texts: {}, run }).length - 1);
-    expect(saveSession(tight, { texts: {}, run })).toBe('without checkpoint');
+    const tight = memoryStorage(roomy.getItem('mts.session.v1')!.length - 1);
+    expect(saveSession(tight, { texts: {}, run })).toBe('without checkpoint: full');
+    // One too big for the storage is not even encoded.
+    expect(saveSession(roomy, { texts: {}, run }, 1000)).toBe('without checkpoint: too big');
     expect(loadSession(tight)!.run!.checkpoint).toBeUndefined();
     expect(loadSession(tight)!.run!.stepCount).toBe(100);
     expect(parseRunCheckpoint({ ...cp, data: 5 })).toBeNull();

@@ -13,6 +13,12 @@ import {
   restoreCheckpoint,
 } from '../../../src/sim/worldCheckpoint';
 import { degToRad } from '../../../src/sim/units';
+import {
+  decodePackedCheckpoint,
+  encodePackedCheckpoint,
+  packCheckpoint,
+  unpackCheckpoint,
+} from '../../../src/sim/packedCheckpoint';
 
 type ArbValue<A> = A extends fc.Arbitrary<infer T> ? T : never;
 
@@ -216,16 +222,25 @@ describe('world checkpoints', () => {
           }
           runOn(a, live, before);
           const text = encodeCheckpoint(captureCheckpoint(a));
+          // Packed (what the page stores): as IndexedDB keeps it (a structured clone), and as JSON.
+          const packed = structuredClone(packCheckpoint(a));
+          const packedText = encodePackedCheckpoint(packCheckpoint(a));
           runOn(a, live, after);
           const b = buildWorld(scenario);
           restoreCheckpoint(b, decodeCheckpoint(text));
-          expect(b.stepCount).toBe(before);
-          runOn(b, live, after);
-          expectSameBits(a, b);
-          // The histories too: the rest of the run records the same commands.
-          for (let i = 0; i < a.shipCount; i++) {
-            expect(b.commandHistory(i)).toEqual(a.commandHistory(i));
-            expect(b.engineHistory(i)).toEqual(a.engineHistory(i));
+          const c = buildWorld(scenario);
+          restoreCheckpoint(c, unpackCheckpoint(packed));
+          const d = buildWorld(scenario);
+          restoreCheckpoint(d, unpackCheckpoint(decodePackedCheckpoint(packedText)));
+          for (const w of [b, c, d]) {
+            expect(w.stepCount).toBe(before);
+            runOn(w, live, after);
+            expectSameBits(a, w);
+            // The histories too: the rest of the run records the same commands.
+            for (let i = 0; i < a.shipCount; i++) {
+              expect(w.commandHistory(i)).toEqual(a.commandHistory(i));
+              expect(w.engineHistory(i)).toEqual(a.engineHistory(i));
+            }
           }
         },
       ),
@@ -339,6 +354,70 @@ describe('world checkpoints', () => {
       '"latRad":{"$f64":"!',
     );
     expect(() => decodeCheckpoint(text)).toThrow(/base64/);
+  });
+
+  it('restores only a pilot’s own known fields: a crafted __proto__ or constructor key reaches no prototype', () => {
+    const ship = { ...shipOf(false), pilot: 'heading' as const, pilotDeg: 40 };
+    const scenario = toScenario({ dtS: 0.05, wind: null, current: null, ships: [ship] });
+    const a = buildWorld(scenario);
+    a.steps(300);
+    const crafted = encodeCheckpoint(captureCheckpoint(a)).replace(
+      '"fields":{',
+      // Three __proto__ deep from a HeadingPilot is Object.prototype.
+      '"fields":{"__proto__":{"__proto__":{"__proto__":{"polluted":1}},"beforeStep":2},' +
+        '"constructor":{"prototype":{"polluted":3}},"prototype":{"polluted":4},"notAField":5,',
+    );
+    expect(crafted).toContain('"__proto__"');
+    const b = buildWorld(scenario);
+    restoreCheckpoint(b, decodeCheckpoint(crafted));
+    const pilot = b.autopilot(0)!;
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+    expect(Object.getPrototypeOf(pilot)).toBe(Object.getPrototypeOf(a.autopilot(0)));
+    expect(typeof pilot.beforeStep).toBe('function');
+    expect(Object.hasOwn(pilot, 'constructor') || Object.hasOwn(pilot, 'notAField')).toBe(false);
+    // The real fields came back: the run goes on exactly.
+    a.steps(300);
+    b.steps(300);
+    expectSameBits(a, b);
+  });
+
+  it('the packed form too: a crafted __proto__ in a stored shape is left out', () => {
+    const ship = { ...shipOf(false), pilot: 'heading' as const, pilotDeg: 40 };
+    const scenario = toScenario({ dtS: 0.05, wind: null, current: null, ships: [ship] });
+    const a = buildWorld(scenario);
+    a.steps(300);
+    const p = packCheckpoint(a);
+    const tokens = [...p.pilots.shapes[0]];
+    const at = tokens.indexOf('fields') + 2; // after "fields", "{"
+    // Strings live in the shape, so no number moves: {"__proto__": {"__proto__": … "polluted": "yes"}}.
+    tokens.splice(
+      at,
+      0,
+      '__proto__',
+      '{',
+      '__proto__',
+      '{',
+      '__proto__',
+      '{',
+      'polluted',
+      's',
+      'yes',
+      '}',
+      '}',
+      '}',
+    );
+    const crafted = { ...p, pilots: { ...p.pilots, shapes: [tokens] } };
+    const back = unpackCheckpoint(decodePackedCheckpoint(encodePackedCheckpoint(crafted)));
+    // Not assigned (that would set the record's prototype): left out.
+    expect(Object.getPrototypeOf(back.pilots[0]!.fields)).toBe(Object.prototype);
+    expect(Object.hasOwn(back.pilots[0]!.fields, '__proto__')).toBe(false);
+    const b = buildWorld(scenario);
+    restoreCheckpoint(b, back);
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+    expect(Object.getPrototypeOf(b.autopilot(0))).toBe(Object.getPrototypeOf(a.autopilot(0)));
+    a.steps(300);
+    b.steps(300);
+    expectSameBits(a, b);
   });
 
   it('keeps the numbers JSON cannot hold: NaN, ±Infinity and −0', () => {

@@ -1,0 +1,166 @@
+import { describe, expect, it } from 'vitest';
+import { takeRunCheckpoint, type RunCheckpoint } from '../../../src/app/runRestore';
+import type { RunStore } from '../../../src/app/runStore';
+import { loadSession } from '../../../src/app/session';
+import { SessionSaver, type SessionRun } from '../../../src/app/sessionSaver';
+import { buildWorld, recordedScenario, validateScenario } from '../../../src/io/scenario';
+import type { World } from '../../../src/sim/world';
+
+const own = validateScenario({
+  version: 1,
+  name: 'saver',
+  dtS: 0.05,
+  ships: [
+    {
+      name: 'Own ship',
+      model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
+      lengthM: 320,
+      breadthM: 58,
+      speedKn: 15.5,
+      rudder: { rateDegPerS: 1.76, maxDeg: 35 },
+      start: { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 },
+      rudderCommands: [{ atS: 0, deg: 10 }],
+    },
+  ],
+});
+
+function memoryStorage(): Storage {
+  const m = new Map<string, string>();
+  return {
+    get length() {
+      return m.size;
+    },
+    clear: () => m.clear(),
+    getItem: (k) => m.get(k) ?? null,
+    key: (i) => [...m.keys()][i] ?? null,
+    removeItem: (k) => void m.delete(k),
+    setItem: (k, v) => void m.set(k, v),
+  };
+}
+
+/** An in-memory RunStore; `fail` makes its writes fail as a full IndexedDB does. */
+function memoryStore(fail = false) {
+  const puts: { key: string; stepCount: number; withScenario: boolean }[] = [];
+  const records = new Map<string, RunCheckpoint>();
+  const store: RunStore = {
+    put: (key, cp, _id, withScenario) => {
+      puts.push({ key, stepCount: cp.stepCount, withScenario });
+      if (fail) return Promise.reject(new Error('QuotaExceededError: the quota has been exceeded'));
+      records.set(key, cp);
+      return Promise.resolve();
+    },
+    get: (key) => Promise.resolve(records.get(key)!),
+    deleteAllBut: () => Promise.resolve(),
+  };
+  return { store, puts, records };
+}
+
+function runOf(world: World | null): SessionRun & { recordedCalls: number } {
+  const r = {
+    world,
+    recordedCalls: 0,
+    checkpoint: () => (world ? takeRunCheckpoint(world, own, false, 0) : null),
+    recorded: () => {
+      r.recordedCalls++;
+      return world ? { scenario: recordedScenario(own, world), stepCount: world.stepCount } : null;
+    },
+  };
+  return r;
+}
+
+const settle = () => new Promise((r) => setTimeout(r, 0));
+
+describe('SessionSaver', () => {
+  it('puts the checkpoint in the store and only a pointer in localStorage; the scenario once per run', async () => {
+    const storage = memoryStorage();
+    const m = memoryStore();
+    let now = 0;
+    const notices: string[] = [];
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.resolve(m.store),
+      key: 'page-1',
+      notify: (s) => notices.push(s),
+      now: () => now,
+    });
+    await settle();
+    const w = buildWorld(own);
+    w.steps(100);
+    const run = runOf(w);
+    saver.save({ latDeg: '22.2' }, 10, run);
+    w.steps(100);
+    now = 2500;
+    saver.save({ latDeg: '22.2' }, 10, run);
+    await settle();
+    expect(m.puts).toEqual([
+      { key: 'page-1', stepCount: 100, withScenario: true },
+      { key: 'page-1', stepCount: 200, withScenario: false },
+    ]);
+    const s = loadSession(storage)!;
+    expect(s.stored).toEqual({ key: 'page-1', stepCount: 200 });
+    expect(s.run).toBeUndefined();
+    expect(s.texts).toEqual({ latDeg: '22.2' });
+    expect(run.recordedCalls).toBe(0);
+    expect(saver.stats()).toMatchObject({ where: 'indexeddb', written: 2, fallbackWhy: null });
+    expect(notices).toEqual([]);
+    // Idle (Reset): no pointer any more.
+    now = 5000;
+    saver.save({}, 10, runOf(null));
+    expect(loadSession(storage)!.stored).toBeUndefined();
+  });
+
+  it('without IndexedDB: says so once, and keeps the run in localStorage as before', async () => {
+    const storage = memoryStorage();
+    const notices: string[] = [];
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.reject(new Error('IndexedDB is not available in this browser')),
+      key: 'page-1',
+      notify: (s) => notices.push(s),
+      now: () => 0,
+    });
+    await settle();
+    saver.save({}, 1, runOf(null));
+    expect(notices).toEqual([]); // no run, nothing to say yet
+    const w = buildWorld(own);
+    w.steps(100);
+    saver.save({}, 1, runOf(w));
+    saver.save({}, 1, runOf(w));
+    expect(notices).toEqual([
+      'Your run cannot be kept in IndexedDB (IndexedDB is not available in this browser): it is saved in localStorage instead.',
+    ]);
+    const s = loadSession(storage)!;
+    expect(s.run?.stepCount).toBe(100);
+    expect(s.run?.checkpoint?.stepCount).toBe(100);
+    expect(saver.stats().where).toBe('localStorage');
+  });
+
+  it('a write the store refuses (quota): says so once and saves the run in localStorage at once', async () => {
+    const storage = memoryStorage();
+    const m = memoryStore(true);
+    const notices: string[] = [];
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.resolve(m.store),
+      key: 'page-1',
+      notify: (s) => notices.push(s),
+      now: () => 0,
+    });
+    await settle();
+    const w = buildWorld(own);
+    w.steps(100);
+    saver.save({}, 1, runOf(w));
+    expect(loadSession(storage)!.stored).toEqual({ key: 'page-1', stepCount: 100 });
+    await settle();
+    expect(notices).toHaveLength(1);
+    expect(notices[0]).toMatch(
+      /cannot be kept in IndexedDB \(QuotaExceededError: the quota has been exceeded\)/,
+    );
+    const s = loadSession(storage)!;
+    expect(s.stored).toBeUndefined();
+    expect(s.run?.checkpoint?.stepCount).toBe(100);
+    saver.save({}, 1, runOf(w));
+    expect(notices).toHaveLength(1);
+    expect(m.puts).toHaveLength(1);
+  });
+});
