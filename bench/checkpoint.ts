@@ -2,11 +2,13 @@
  * Checkpoints (sim/worldCheckpoint.ts): restoring a long run from its checkpoint against
  * re-simulating it from t = 0 (2 h and 6 h of one driven VLCC — the checkpoint's cost does not
  * grow with the run, the replay's does); a replay timeline's jump in a 6 h run (replayIndex.ts:
- * at most 5 simulated minutes re-simulated) against the same full replay; and a 1 000-ship
- * traffic world's checkpoint (capture + encode, decode + restore) against one world step.
+ * at most 5 simulated minutes re-simulated) against the same full replay; and the session
+ * checkpoint of 1 000- and 5 000-ship traffic fleets, before and after packing it (benchFleet).
  * Call `benchCheckpoint()` from bench/run.ts.
  */
 import { ReplayIndex } from '../src/app/replayIndex';
+import { recordedAtCheckpoint, restoredWorld, takeRunCheckpoint } from '../src/app/runRestore';
+import { packCheckpoint, packedByteLength } from '../src/sim/packedCheckpoint';
 import { buildWorld, validateScenario, type Scenario } from '../src/io/scenario';
 import {
   captureCheckpoint,
@@ -40,6 +42,7 @@ function driven(hours: number): Scenario {
   });
 }
 
+/** An own ship and `count` generated traffic ships, each on a route autopilot. */
 function traffic(count: number): Scenario {
   return validateScenario({
     version: 1,
@@ -97,16 +100,55 @@ export function benchCheckpoint(): BenchRow[] {
     3,
   );
   rows.push({ name: 'replay jump in a 6 h run (worst: 5 min re-simulated)', value: jump * 1e3, unit: 'ms' });
-  const w = buildWorld(traffic(1000));
-  w.steps(20);
-  const step = bestCpuSecondsPerCall(() => w.step(), 20, 3);
-  const cpText = encodeCheckpoint(captureCheckpoint(w));
-  const capture = bestCpuSecondsPerCall(() => encodeCheckpoint(captureCheckpoint(w)), 3, 3);
-  const fresh = buildWorld(traffic(1000));
-  const restore = bestCpuSecondsPerCall(() => restoreCheckpoint(fresh, decodeCheckpoint(cpText)), 3, 3);
-  rows.push({ name: 'checkpoint 1 001 ships: capture + encode', value: capture * 1e3, unit: 'ms' });
-  rows.push({ name: 'checkpoint 1 001 ships: decode + restore', value: restore * 1e3, unit: 'ms' });
-  rows.push({ name: 'checkpoint 1 001 ships: capture / world step', value: capture / step, unit: '×' });
-  rows.push({ name: 'checkpoint 1 001 ships: size', value: cpText.length / 1e6, unit: 'M chars' });
+  for (const n of [1000, 5000]) rows.push(...benchFleet(n));
   return rows;
+}
+
+/**
+ * The session checkpoint of an n-ship fleet (n − 1 traffic ships on route pilots), before (issue 13
+ * as found: a diff of every pilot against a freshly built one, encoded as JSON text for
+ * localStorage; restored by building the world with its pilots, then decoding) and after (packed
+ * into typed arrays, handed to IndexedDB as a structured clone; restored into a world built
+ * without pilots), steady state (the old capture's first call also builds n pilots to diff with),
+ * against one world step.
+ */
+function benchFleet(n: number): BenchRow[] {
+  const s = traffic(n - 1);
+  const w = buildWorld(s);
+  w.steps(200);
+  const label = `checkpoint ${n.toLocaleString('en').replace(',', ' ')} ships`;
+  const step = bestCpuSecondsPerCall(() => w.step(), 5, 3);
+  const text = encodeCheckpoint(captureCheckpoint(w));
+  const oldSave = bestCpuSecondsPerCall(() => encodeCheckpoint(captureCheckpoint(w)), 2, 3);
+  const pack = bestCpuSecondsPerCall(() => packCheckpoint(w), 3, 3);
+  const newSave = bestCpuSecondsPerCall(() => structuredClone(packCheckpoint(w)), 3, 3);
+  const cp = takeRunCheckpoint(w, s, false, 0);
+  const stored = structuredClone(cp);
+  const oldRestore = bestCpuSecondsPerCall(
+    () => restoreCheckpoint(buildWorld(s), decodeCheckpoint(text)),
+    1,
+    2,
+  );
+  const newRestore = bestCpuSecondsPerCall(
+    () => restoredWorld(stored, recordedAtCheckpoint(stored), stored.stepCount),
+    1,
+    3,
+  );
+  return [
+    { name: `${label}: world step (reference)`, value: step * 1e3, unit: 'ms' },
+    { name: `${label}: save before (capture + JSON)`, value: oldSave * 1e3, unit: 'ms' },
+    { name: `${label}: save after (pack)`, value: pack * 1e3, unit: 'ms' },
+    { name: `${label}: save after (pack + structured clone)`, value: newSave * 1e3, unit: 'ms' },
+    { name: `${label}: save before / after`, value: oldSave / newSave, unit: '×' },
+    { name: `${label}: save after / world step`, value: newSave / step, unit: '×' },
+    { name: `${label}: size before (JSON)`, value: text.length / 1e6, unit: 'M chars' },
+    { name: `${label}: size after (typed arrays)`, value: packedByteLength(cp.data) / 1e6, unit: 'MB' },
+    { name: `${label}: restore before (build + decode + restore)`, value: oldRestore * 1e3, unit: 'ms' },
+    {
+      name: `${label}: restore after (unpack + build without pilots + restore)`,
+      value: newRestore * 1e3,
+      unit: 'ms',
+    },
+    { name: `${label}: restore before / after`, value: oldRestore / newRestore, unit: '×' },
+  ];
 }

@@ -440,6 +440,11 @@ void createMapView($('map'), mapOptions(loadMapSettings()))
       if (run && run.stepCount > 0) {
         const s = run.scenario;
         controller.queue.replace(s.ships.slice(1));
+        // Before the first draw: the map trails every ship it is not told otherwise about (the
+        // traffic view tells it at its next frame) — a 5 000-ship fleet's first draw would build
+        // 5 000 outlines and trails. The own ships, as the traffic view trails them in a big fleet.
+        const own = s.ships.flatMap((x, i) => ((x.role ?? 'own') === 'own' ? [i] : []));
+        mapView.setShipStyle({ trailed: own.length ? own : [0], selected: [] });
         restoreInfo = { ...restoreRun(controller, s, run.stepCount, run.checkpoint), readMs };
         showRestoredRoute();
         notify(

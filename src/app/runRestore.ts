@@ -8,6 +8,7 @@
  * it (none when the checkpoint was taken with the saved run, as on a small fleet).
  */
 import { buildWorld, validateScenario, type BuildOptions, type Scenario } from '../io/scenario';
+import { scenarioShips } from '../io/trafficScenario';
 import type { LatLngDeg } from '../geo/geodesy';
 import { RoutePilot } from '../sim/autopilot/index';
 import { radToDeg } from '../sim/units';
@@ -84,9 +85,21 @@ export function restoredWorld(
   stepCount: number,
   options: BuildOptions = {},
 ): World {
-  const world = buildWorld(resumeScenario(recorded, cp.scenario, stepCount), options);
-  restoreCheckpoint(world, unpackCheckpoint(cp.data));
+  const data = unpackCheckpoint(cp.data);
+  const world = buildWorld(withoutPilots(resumeScenario(recorded, cp.scenario, stepCount), options), options);
+  restoreCheckpoint(world, data);
   return world;
+}
+
+/**
+ * The scenario's ships (its generated traffic expanded, as buildWorld would) with no autopilot: the
+ * checkpoint gives every ship its pilot, so none is built first (each would identify its steering
+ * profile by a trial run: seconds for a fleet of 5 000 route ships).
+ */
+function withoutPilots(s: Scenario, options: BuildOptions): Scenario {
+  const { traffic: _generated, ...rest } = s;
+  const ships = scenarioShips(s, options.land ?? null).map(({ autopilot: _pilot, ...ship }) => ship);
+  return { ...rest, ships };
 }
 
 /**

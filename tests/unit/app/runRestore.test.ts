@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   SessionCheckpoints,
   parseRunCheckpoint,
+  recordedAtCheckpoint,
   restoreRun,
   restoredWorld,
   resumeScenario,
@@ -13,6 +14,7 @@ import { buildWorld, recordedScenario, validateScenario, type Scenario } from '.
 import { degToRad } from '../../../src/sim/units';
 import type { World } from '../../../src/sim/world';
 import type { PackedCheckpoint } from '../../../src/sim/packedCheckpoint';
+import { captureCheckpoint, encodeCheckpoint } from '../../../src/sim/worldCheckpoint';
 
 /** A file with commands before and after the reload point (t = 200 s). */
 const own = validateScenario({
@@ -91,6 +93,32 @@ describe('restoring the page run from a checkpoint', () => {
     // Commands after the checkpoint replay from the file's 12-digit form: ~1e-12 of a degree.
     for (let k = 0; k < 4; k++) expect(b.state(0)[k]).toBeCloseTo(a.state(0)[k], 9);
     expect(b.rudderCommandRad(0)).toBeCloseTo(degToRad(20), 12);
+  });
+
+  it('a traffic fleet on route pilots, from IndexedDB’s checkpoint alone: the very bits, no pilot built twice', () => {
+    const fleet = validateScenario({
+      ...own,
+      traffic: {
+        seed: 3,
+        count: 40,
+        lane: { from: { latDeg: 22.2, lngDeg: 91.85 }, to: { latDeg: 22.4, lngDeg: 92.3 }, widthM: 20000 },
+        speedKn: { min: 8, max: 16 },
+        lengthM: { min: 80, max: 300 },
+      },
+    });
+    const a = buildWorld(fleet);
+    drive(a, 1500);
+    const cp = takeRunCheckpoint(a, fleet, false, 0);
+    const b = restoredWorld(cp, recordedAtCheckpoint(cp), 1500);
+    expect(b.shipCount).toBe(41);
+    expect(b.autopilot(5)).not.toBeNull();
+    const bits = (w: World) => encodeCheckpoint(captureCheckpoint(w));
+    expect(bits(b)).toBe(bits(a));
+    drive(a, 6000);
+    drive(b, 6000);
+    expect(bits(b)).toBe(bits(a));
+    // The file's command at 250 s came after the checkpoint, in both.
+    expect(b.rudderCommandRad(0)).toBe(a.rudderCommandRad(0));
   });
 
   it('resumeScenario keeps only the later scheduled commands of the run’s own scenario', () => {
