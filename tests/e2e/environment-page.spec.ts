@@ -10,7 +10,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { field, fill, openApp, readout, readoutNumber, snapshot, waitForSimTime } from './page-helpers';
-import { presetApiKey, serveGoogleStandIn } from './support/google-stand-in-route';
+import { openWithGoogleStandIn } from './support/google-stand-in-route';
 
 const CURRENT_COLOR = '#00838f';
 const WIND_COLOR = '#6a1b9a';
@@ -101,10 +101,7 @@ test.describe('environment and engine telegraph in the page', () => {
   test('stand-in Google Maps: the arrows are Polylines through the adapter, redrawn as the ship moves', async ({
     page,
   }) => {
-    await serveGoogleStandIn(page);
-    await presetApiKey(page, 'stand-in-test-key');
-    await page.goto('/');
-    await expect(page.locator('#map[data-mts-provider="google"]')).toHaveCount(1);
+    await openWithGoogleStandIn(page, 'stand-in-test-key');
     await chooseMmg(page);
     await setEnvironment(page, { setDeg: '180', driftKn: '2', fromDeg: '45', windKn: '30' });
     await page.getByRole('button', { name: 'Start' }).click();
@@ -248,6 +245,25 @@ test.describe('environment and engine telegraph in the page', () => {
     const r2 = cliRow(file, replay.tS);
     expect(Number(r2[6])).toBeCloseTo(replay.ships[0].headingDeg, 5);
     expect(replay.ships[0].engineOrder).toBe('slow_astern');
+  });
+
+  test('an environment applied with no run going is kept across a reload, and the next Start uses it', async ({
+    page,
+  }) => {
+    await openApp(page);
+    await setEnvironment(page, { setDeg: '90', driftKn: '2', fromDeg: '300', windKn: '20' });
+    await expect(envError(page)).toBeEmpty();
+    await page.reload();
+    await expect(page.locator('.leaflet-container')).toBeVisible();
+    await expect(field(page, 'Current set (° to)')).toHaveValue('90');
+    await expect(field(page, 'Current drift (kn)')).toHaveValue('2');
+    await expect(field(page, 'Wind from (°)')).toHaveValue('300');
+    await expect(field(page, 'Wind speed (kn)')).toHaveValue('20');
+    // The run has it: a 2 kn current setting east (the default VLCC heads north at 15.5 kn).
+    await page.getByRole('button', { name: 'Start' }).click();
+    const s = await waitForSimTime(page, 2);
+    expect(s.ships[0].sogKn).toBeCloseTo(Math.hypot(15.5, 2), 0);
+    expect(s.ships[0].cogDeg).toBeGreaterThan(5);
   });
 
   test('bad input is refused naming the field, and nothing changes', async ({ page }, testInfo) => {
