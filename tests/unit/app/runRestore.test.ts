@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   SessionCheckpoints,
   parseRunCheckpoint,
+  recordedAtCheckpoint,
   restoreRun,
   restoredWorld,
   resumeScenario,
@@ -12,6 +13,8 @@ import { loadSession, saveSession } from '../../../src/app/session';
 import { buildWorld, recordedScenario, validateScenario, type Scenario } from '../../../src/io/scenario';
 import { degToRad } from '../../../src/sim/units';
 import type { World } from '../../../src/sim/world';
+import type { PackedCheckpoint } from '../../../src/sim/packedCheckpoint';
+import { captureCheckpoint, encodeCheckpoint } from '../../../src/sim/worldCheckpoint';
 
 /** A file with commands before and after the reload point (t = 200 s). */
 const own = validateScenario({
@@ -92,6 +95,32 @@ describe('restoring the page run from a checkpoint', () => {
     expect(b.rudderCommandRad(0)).toBeCloseTo(degToRad(20), 12);
   });
 
+  it('a traffic fleet on route pilots, from IndexedDB’s checkpoint alone: the very bits, no pilot built twice', () => {
+    const fleet = validateScenario({
+      ...own,
+      traffic: {
+        seed: 3,
+        count: 40,
+        lane: { from: { latDeg: 22.2, lngDeg: 91.85 }, to: { latDeg: 22.4, lngDeg: 92.3 }, widthM: 20000 },
+        speedKn: { min: 8, max: 16 },
+        lengthM: { min: 80, max: 300 },
+      },
+    });
+    const a = buildWorld(fleet);
+    drive(a, 1500);
+    const cp = takeRunCheckpoint(a, fleet, false, 0);
+    const b = restoredWorld(cp, recordedAtCheckpoint(cp), 1500);
+    expect(b.shipCount).toBe(41);
+    expect(b.autopilot(5)).not.toBeNull();
+    const bits = (w: World) => encodeCheckpoint(captureCheckpoint(w));
+    expect(bits(b)).toBe(bits(a));
+    drive(a, 6000);
+    drive(b, 6000);
+    expect(bits(b)).toBe(bits(a));
+    // The file's command at 250 s came after the checkpoint, in both.
+    expect(b.rudderCommandRad(0)).toBe(a.rudderCommandRad(0));
+  });
+
   it('resumeScenario keeps only the later scheduled commands of the run’s own scenario', () => {
     const a = buildWorld(own);
     drive(a, 4000);
@@ -110,7 +139,7 @@ describe('restoring the page run from a checkpoint', () => {
     const bad: RunCheckpoint = {
       scenario: own,
       stepCount: 10,
-      data: '{}',
+      data: {} as PackedCheckpoint,
       autopilotOn: false,
       manualDegBeforePilot: 0,
     };
@@ -132,11 +161,13 @@ describe('restoring the page run from a checkpoint', () => {
     const roomy = memoryStorage();
     expect(saveSession(roomy, { texts: {}, run })).toBe('all');
     const back = loadSession(roomy)!.run!.checkpoint!;
-    expect(back.data).toBe(cp.data);
+    expect(back.data).toEqual(cp.data);
     expect(back.autopilotOn).toBe(true);
     expect(back.manualDegBeforePilot).toBe(7);
-    const tight = memoryStorage(JSON.stringify({ texts: {}, run }).length - 1);
-    expect(saveSession(tight, { texts: {}, run })).toBe('without checkpoint');
+    const tight = memoryStorage(roomy.getItem('mts.session.v1')!.length - 1);
+    expect(saveSession(tight, { texts: {}, run })).toBe('without checkpoint: full');
+    // One too big for the storage is not even encoded.
+    expect(saveSession(roomy, { texts: {}, run }, 1000)).toBe('without checkpoint: too big');
     expect(loadSession(tight)!.run!.checkpoint).toBeUndefined();
     expect(loadSession(tight)!.run!.stepCount).toBe(100);
     expect(parseRunCheckpoint({ ...cp, data: 5 })).toBeNull();
