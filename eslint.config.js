@@ -29,6 +29,7 @@ export default tseslint.config(
       'dist-e2e-*/',
       'dist-bench-page/',
       'dist-before/',
+      'dist-trace/',
       'node_modules/',
       'test-results/',
       'playwright-report/',
@@ -81,6 +82,11 @@ export default tseslint.config(
     ['map', 'charts'],
     'ui/ talks to the map and charts through the app, never directly.',
     MAP_LIBRARIES,
+  ),
+  layerRule(
+    ['src/frame/**/*.ts'],
+    ['map', 'ui', 'app', 'input', 'charts', 'io', 'cli', 'sim', 'geo'],
+    'frame/ (the per-frame budget every view shares) is a bottom layer: it imports nothing of the app.',
   ),
   layerRule(
     ['src/style/**/*.ts'],

@@ -17,6 +17,7 @@ import { validateScenario, ScenarioError, type Scenario, type ScenarioShip } fro
 import { scenarioShips } from '../io/trafficScenario';
 import { DEFAULT_ENCOUNTERS, type TrafficEvent } from '../sim/traffic/encounters';
 import { EncounterClient } from './encounterClient';
+import { frameSlot } from '../frame/frameSlot';
 import type { MapView } from '../map/mapView';
 import { boundsOfPoints, withMinSpan } from '../map/traffic/bounds';
 import { ShipColumns, readShipColumns } from '../map/traffic/shipColumns';
@@ -103,6 +104,8 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   let lastTableMs = -Infinity;
   let lastStep = -1;
   let styledMap: MapView | null = null;
+  /** The ship style last given to the map (trailed | selected), to tell it only changes. */
+  let styleKey = '';
   let preview: WorldSnapshot | null = null;
   let previewKey = '';
   let previewForMap: WorldSnapshot | null = null;
@@ -112,21 +115,36 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   // The running page's snapshot is columnar: these read it without building every ship's object.
   const ownIndices = (snap: WorldSnapshot | null): number[] => ownShipIndices(snap);
 
+  /**
+   * The map's ship style, the charted ships and the table's selection — each told only when it
+   * changed (a restyle per encounter answer would redraw the traffic canvas and refill the table
+   * for nothing) — and the event markers.
+   */
   function restyle(): void {
     const map = deps.map();
-    if (styledMap !== map) map.onShipClick((i) => select(i, false));
+    const newMap = styledMap !== map;
+    if (newMap) map.onShipClick((i) => select(i, false));
     styledMap = map;
     // A small fleet (a compare run, an encounter example) keeps every ship's trail on the map.
     const count = shipCountOf(lastSnapshot);
     const ownShips = ownIndices(lastSnapshot);
     const trailed = count <= SMALL_FLEET ? [...Array(count).keys()] : ownShips;
-    map.setShipStyle({ trailed: trailed.length ? trailed : [0], selected: selection });
+    const style = { trailed: trailed.length ? trailed : [0], selected: selection.slice() };
+    const key = `${style.trailed.join(',')}|${style.selected.join(',')}`;
+    if (newMap || key !== styleKey) map.setShipStyle(style);
+    styleKey = key;
     // The graphs chart the own ships and the selected ones only (issue 9): no selection → the
     // charts' own default (the own ships). A compare ship from "Add ship" is an own ship.
     deps.chartShips(
       selection.length ? [...new Set([...(ownShips.length ? ownShips : [0]), ...selection])] : null,
     );
-    // The newest MAX_EVENT_MARKERS on the map (as in the list), and the one last shown.
+    showEvents();
+    table.setSelected(new Set(selection));
+  }
+
+  /** The newest MAX_EVENT_MARKERS on the map (as in the list), and the one last shown. */
+  function showEvents(): void {
+    const map = deps.map();
     const recent = events.slice(-MAX_EVENT_MARKERS);
     const shown = events.find((e) => e.id === shownEvent);
     if (shown && !recent.includes(shown)) recent.push(shown);
@@ -134,7 +152,6 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
       recent.map((e) => ({ id: e.id, kind: e.kind, latDeg: e.latDeg, lngDeg: e.lngDeg })),
       shownEvent,
     );
-    table.setSelected(new Set(selection));
   }
 
   function select(index: number, additive: boolean): void {
@@ -250,6 +267,8 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   function refreshPanels(force = false): void {
     const now = performance.now();
     if (!force && now - lastTableMs < 1000 / TABLE_HZ) return;
+    // Not in a frame another heavy view job has taken (frame/frameSlot.ts): the next frame asks again.
+    if (!force && !frameSlot.take('table')) return;
     lastTableMs = now;
     const snap = lastSnapshot;
     deps.panels.showStrip(shipCountOf(snap) > 1);
@@ -360,7 +379,7 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     for (const e of fresh) events.push(e);
     if (events.length > MAX_KEPT_EVENTS) events.splice(0, events.length - MAX_KEPT_EVENTS);
     alarms.add(fresh, notListed);
-    restyle();
+    showEvents();
     if (alarms.pauseOnAlarm() && controller.state === 'running') {
       controller.togglePause();
       const e = fresh[0];

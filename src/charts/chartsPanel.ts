@@ -6,8 +6,8 @@
  * appends to per-ship columnar stores (bounded memory: a recent window at full resolution plus a
  * decimated full history); `render()` redraws — at most every `minRedrawMs` (100 ms: ≤ 10 Hz, a
  * redraw costs several ms and a chart cannot show 60 new pictures a second anyway; the two charts
- * take turns, so no frame pays for both), and only if a
- * new sample or a toggle changed the picture since the last redraw. Chart.js runs with animation
+ * take turns, so no frame pays for both, nor for a chart and another heavy view job:
+ * frame/frameSlot.ts), and only if a new sample or a toggle changed the picture since the last redraw. Chart.js runs with animation
  * and parsing off, pre-built { x, y } points (`normalized`), fixed axis sizes (chartSetup.ts).
  *
  * Which ships are charted: the own ships (role "own", the default role) and the ships given to
@@ -35,6 +35,7 @@ import {
 } from './chartSetup';
 import { PointBuffer } from './pointBuffer';
 import { RedrawGate } from './redrawGate';
+import { frameSlot } from '../frame/frameSlot';
 import { chartPng } from './chartExport';
 import type { ChartCsvOptions, ChartKind, CsvShip } from './chartCsvTypes';
 import { COL_HEADING_DEG, COL_ROT_DEG_PER_S, COL_RUDDER_DEG, ShipSeries } from './shipSeries';
@@ -348,7 +349,7 @@ export function createCharts(container: HTMLElement, options: ChartsPanelOptions
   function render(): void {
     if (destroyed || !dirty) return;
     // Gate bit 0 = heading, bit 1 = rate of turn: the same as HEADING (1) and ROT (2).
-    const { chart, waitMs } = gate.next(performance.now(), dirty);
+    const { chart, waitMs } = gate.next(performance.now(), dirty, () => frameSlot.take('charts'));
     if (chart < 0) {
       if (!laterTimer)
         laterTimer = window.setTimeout(

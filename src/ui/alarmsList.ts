@@ -1,12 +1,18 @@
 /**
  * The "Alarms" region: events newest first (time, kind, ships, CPA/TCPA), each with a "Show"
  * button that centres the map on it, and the "Pause on alarm" setting (remembered). The list
- * keeps the newest MAX_LISTED in the DOM and says how many older ones there are.
+ * keeps the newest MAX_LISTED in the DOM and says how many older ones there are. New events are
+ * put in the DOM at most every FLUSH_MS (dense traffic brings some with every encounter check,
+ * several a second: one insertion for all of them), the first of a quiet spell at once, and
+ * not in a frame another heavy view job has taken (frame/frameSlot.ts).
  */
 import type { AlarmEvent } from '../app/alarms';
 import type { AlarmsView } from '../app/trafficPanels';
+import { frameSlot } from '../frame/frameSlot';
 
 export const MAX_LISTED = 200;
+/** Shortest time between two insertions into the list, ms. */
+export const FLUSH_MS = 500;
 const PAUSE_KEY = 'mts.pauseOnAlarm';
 
 export interface AlarmsList extends AlarmsView {
@@ -66,7 +72,45 @@ export function mountAlarmsList(container: HTMLElement, storage: Storage | null 
   container.append(section);
 
   let show: (e: AlarmEvent) => void = () => {};
+  /** Events counted (listed, waiting, or only counted), and those waiting for the next insertion. */
   let total = 0;
+  let pending: AlarmEvent[] = [];
+  let flushTimer = 0;
+  let lastFlushMs = -Infinity;
+
+  function flush(): void {
+    flushTimer = 0;
+    lastFlushMs = performance.now();
+    if (pending.length === 0) return;
+    const sorted = pending.sort((a, b) => a.tS - b.tS || a.id - b.id);
+    pending = [];
+    // Only the newest MAX_LISTED can show: thousands of events (dense traffic) build at most that
+    // many items, in one insertion.
+    const items = document.createDocumentFragment();
+    const fresh = sorted.slice(-MAX_LISTED).reverse();
+    for (const e of fresh) items.append(item(e));
+    if (fresh.length >= MAX_LISTED) {
+      shown.clear();
+      list.replaceChildren(items);
+    } else {
+      list.prepend(items);
+      while (list.children.length > MAX_LISTED) {
+        const last = list.lastElementChild as HTMLElement;
+        shown.delete(last);
+        last.remove();
+      }
+    }
+    for (let k = 0; k < fresh.length; k++) shown.set(list.children[k] as HTMLElement, fresh[k]);
+    empty.hidden = true;
+    older.textContent = total > MAX_LISTED ? `… and ${total - MAX_LISTED} older events.` : '';
+  }
+
+  /** Flushes in a frame no other heavy view job has taken (frame/frameSlot.ts), else a frame later. */
+  function flushInSlot(): void {
+    flushTimer = 0;
+    if (frameSlot.take('alarms')) flush();
+    else flushTimer = window.setTimeout(flushInSlot, 16);
+  }
 
   function item(e: AlarmEvent): HTMLLIElement {
     const li = document.createElement('li');
@@ -78,28 +122,41 @@ export function mountAlarmsList(container: HTMLElement, storage: Storage | null 
     b.type = 'button';
     b.textContent = 'Show';
     b.setAttribute('aria-describedby', text.id);
-    b.addEventListener('click', () => show(e));
     li.append(text, ' ', b);
     return li;
   }
+
+  /** The event of each listed item (one click listener for the list, not one per button). */
+  const shown = new Map<HTMLElement, AlarmEvent>();
+  list.addEventListener('click', (ev) => {
+    const b = (ev.target as Element | null)?.closest('button');
+    const li = b?.parentElement;
+    const e = li ? shown.get(li) : undefined;
+    if (e) show(e);
+  });
 
   return {
     element: section,
     add(events, notListed = 0) {
       total += notListed;
       if (events.length === 0) return;
-      const sorted = [...events].sort((a, b) => a.tS - b.tS || a.id - b.id);
-      // Only the newest MAX_LISTED can show: a check with thousands of events (dense traffic)
-      // builds at most that many items, in one insertion.
-      const items = document.createDocumentFragment();
-      for (const e of sorted.slice(-MAX_LISTED).reverse()) items.append(item(e));
-      list.prepend(items);
       total += events.length;
-      while (list.children.length > MAX_LISTED) list.lastElementChild?.remove();
-      empty.hidden = true;
-      older.textContent = total > MAX_LISTED ? `… and ${total - MAX_LISTED} older events.` : '';
+      for (const e of events) pending.push(e);
+      // Only the newest MAX_LISTED can show (by time, then id: the order flush sorts them in).
+      if (pending.length > 4 * MAX_LISTED) {
+        pending.sort((a, b) => a.tS - b.tS || a.id - b.id);
+        pending = pending.slice(-MAX_LISTED);
+      }
+      if (flushTimer) return;
+      const waitMs = lastFlushMs + FLUSH_MS - performance.now();
+      if (waitMs <= 0) flushInSlot();
+      else flushTimer = window.setTimeout(flushInSlot, waitMs);
     },
     clear() {
+      if (flushTimer) window.clearTimeout(flushTimer);
+      flushTimer = 0;
+      pending = [];
+      shown.clear();
       list.replaceChildren();
       total = 0;
       empty.hidden = false;

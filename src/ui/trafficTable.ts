@@ -126,17 +126,34 @@ export function mountTrafficTable(container: HTMLElement): TrafficTable {
     return el;
   }
 
+  /**
+   * The scroller's position and height as last seen by a scroll or resize event: fill() reads no
+   * layout (a read after the frame's other DOM writes would force a layout of the whole page).
+   */
+  let scrollTopPx = 0;
+  let viewHeightPx = ROW_PX * VISIBLE_ROWS;
+  let spacerRows = -1;
+  /** Per pool element, the position it is placed at (−1: none yet). */
+  const placedAt: number[] = [];
+  if (typeof ResizeObserver !== 'undefined')
+    new ResizeObserver(() => {
+      viewHeightPx = scroller.clientHeight || ROW_PX * VISIBLE_ROWS;
+      fill();
+    }).observe(scroller);
+
   /** Puts the rows in view into the pool (and hides the pool's spare elements). */
   function fill(): void {
     const n = rows?.count ?? 0;
-    spacer.style.height = `${n * ROW_PX}px`;
-    const w = visibleWindow(scroller.scrollTop, scroller.clientHeight || ROW_PX * VISIBLE_ROWS, ROW_PX, n);
+    if (n !== spacerRows) spacer.style.height = `${n * ROW_PX}px`;
+    spacerRows = n;
+    const w = visibleWindow(scrollTopPx, viewHeightPx, ROW_PX, n);
     let k = 0;
     for (let pos = w.first; pos < w.end && rows; pos++, k++) {
       const r = order[pos];
       const el = rowElement(k);
-      el.hidden = false;
-      el.style.transform = `translateY(${pos * ROW_PX}px)`;
+      if (el.hidden) el.hidden = false;
+      if (placedAt[k] !== pos) el.style.transform = `translateY(${pos * ROW_PX}px)`;
+      placedAt[k] = pos;
       const index = rows.index[r];
       setAttr(el, 'aria-rowindex', String(pos + 2));
       setAttr(el, 'data-ship-index', String(index));
@@ -150,10 +167,13 @@ export function mountTrafficTable(container: HTMLElement): TrafficTable {
         if (cell.textContent !== text) cell.textContent = text;
       }
     }
-    for (; k < pool.length; k++) pool[k].hidden = true;
+    for (; k < pool.length; k++) if (!pool[k].hidden) pool[k].hidden = true;
   }
 
-  scroller.addEventListener('scroll', fill);
+  scroller.addEventListener('scroll', () => {
+    scrollTopPx = scroller.scrollTop;
+    fill();
+  });
   scroller.addEventListener('keydown', (e) => {
     const n = rows?.count ?? 0;
     if (!rows || n === 0) return;
@@ -164,6 +184,7 @@ export function mountTrafficTable(container: HTMLElement): TrafficTable {
       if (top < scroller.scrollTop) scroller.scrollTop = top;
       else if (top + ROW_PX > scroller.scrollTop + scroller.clientHeight)
         scroller.scrollTop = top + ROW_PX - scroller.clientHeight;
+      scrollTopPx = scroller.scrollTop;
       fill();
     } else if ((e.key === 'Enter' || e.key === ' ') && focusPos >= 0) {
       e.preventDefault();
@@ -180,8 +201,10 @@ export function mountTrafficTable(container: HTMLElement): TrafficTable {
       resort();
     },
     setSelected(s) {
+      // The same selection again (every restyle says it) writes nothing.
+      const same = s.size === selected.size && [...s].every((i) => selected.has(i));
       selected = s;
-      fill();
+      if (!same) fill();
     },
     onSelect(h) {
       select = h;

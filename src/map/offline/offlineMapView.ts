@@ -232,7 +232,8 @@ export class OfflineMapView implements MapView {
 
   setEventMarkers(list: readonly MapEventMarker[], highlightId: number | null = null): void {
     this.traffic.setEventMarkers(list, highlightId);
-    this.trafficLayer.redraw();
+    // Drawn once in the next frame: the encounter worker's answers can bring several lists a frame.
+    this.trafficLayer.requestRedraw();
   }
 
   trafficStats(): DrawStats {

@@ -67,6 +67,20 @@ const CULL_MARGIN_PX = 60;
  * 5 000-ship fleet at ×1 moves a fraction of a pixel per frame.
  */
 export const REDRAW_MIN_PX = 0.25;
+/**
+ * A move of REDRAW_MIN_PX up to REDRAW_NOW_PX is drawn only once SUBPIXEL_REDRAW_MS have passed
+ * since the last draw: a sub-pixel step shown a tenth of a second late looks the same, and a
+ * 1 000-ship redraw costs milliseconds of canvas raster (at ×10 some ship's vector tip always
+ * moves a quarter pixel within 2–3 frames). A move of a pixel or more is drawn at once.
+ */
+export const REDRAW_NOW_PX = 1;
+export const SUBPIXEL_REDRAW_MS = 100;
+/**
+ * Heading lines are 1 CSS px wide: at one device pixel per CSS pixel Skia draws a 1 px stroke as a
+ * hairline, ~10× cheaper than the 1.5 px stroke it was (measured in headless Chromium: 1 000
+ * heading lines 0.2 vs 2.8 ms of raster).
+ */
+const HEADING_LINE_WIDTH_PX = 1;
 
 export class TrafficPainter {
   readonly cols = new ShipColumns();
@@ -83,6 +97,10 @@ export class TrafficPainter {
   private bowY = new Float64Array(0);
   /** Style or events changed since the last draw. */
   private dirty = true;
+  /** Events changed since the last drawEvents, and the view they were drawn for. */
+  private eventsDirty = true;
+  private eventsView: MapViewport | null = null;
+  private eventsDrawn = 0;
   private readonly proj = new ScreenProjection();
   private readonly pts = new Float64Array(10);
   private readonly dir = new Float64Array(2);
@@ -113,24 +131,19 @@ export class TrafficPainter {
 
   /**
    * Whether drawing now would change the picture: the view, the style, the events or the number
-   * of ships changed, or some ship moved REDRAW_MIN_PX or more on screen (its centre, the tip of
-   * its speed vector or its bow) since the last draw. Allocates nothing.
+   * of ships changed, or some ship moved on screen (its centre, the tip of its speed vector or its
+   * bow) since the last draw — REDRAW_NOW_PX or more, or REDRAW_MIN_PX or more once
+   * `msSinceDraw` ≥ SUBPIXEL_REDRAW_MS (the caller's clock; Infinity: any quarter pixel).
+   * Allocates nothing.
    */
-  changedSinceDraw(view: MapViewport): boolean {
+  changedSinceDraw(view: MapViewport, msSinceDraw = Infinity): boolean {
     const last = this.drawnView;
     if (this.dirty || !last || this.cols.count !== this.drawnShips) return true;
-    if (
-      last.centerLatDeg !== view.centerLatDeg ||
-      last.centerLngDeg !== view.centerLngDeg ||
-      last.zoom !== view.zoom ||
-      last.widthPx !== view.widthPx ||
-      last.heightPx !== view.heightPx
-    )
-      return true;
+    if (!sameView(last, view)) return true;
+    const eps = msSinceDraw >= SUBPIXEL_REDRAW_MS ? REDRAW_MIN_PX : REDRAW_NOW_PX;
     const c = this.cols;
     const p = this.proj.set(view);
     const { xs, ys, dir } = this;
-    const eps = REDRAW_MIN_PX;
     for (let i = 0; i < c.count; i++) {
       const x = p.x(c.lngDeg[i]);
       const y = p.y(c.latDeg[i]);
@@ -145,6 +158,11 @@ export class TrafficPainter {
         return true;
     }
     return false;
+  }
+
+  /** Whether the event markers (or the view they were drawn for) changed since `drawEvents`. */
+  eventsChangedSince(view: MapViewport): boolean {
+    return this.eventsDirty || !this.eventsView || !sameView(this.eventsView, view);
   }
 
   /** Row i's speed-vector tip (into tip) and bow (into pts[0], pts[1]) relative to its centre, px. */
@@ -174,10 +192,20 @@ export class TrafficPainter {
     this.events = list;
     this.highlightedEvent = highlightId;
     this.dirty = true;
+    this.eventsDirty = true;
   }
 
-  /** Draws onto `ctx` (already cleared, CSS-pixel units) for the given view. */
-  draw(ctx: Canvas2D, view: MapViewport): DrawStats {
+  /** Event markers there are to draw (in view or not). */
+  get eventCount(): number {
+    return this.events.length;
+  }
+
+  /**
+   * Draws onto `ctx` (already cleared, CSS-pixel units) for the given view. With `withEvents`
+   * false the event markers are left out: the caller draws them on a layer of their own
+   * (`drawEvents`) — they do not move with the ships, so they need not be redrawn with them.
+   */
+  draw(ctx: Canvas2D, view: MapViewport, withEvents = true): DrawStats {
     const c = this.cols;
     const n = c.count;
     const p = this.proj.set(view);
@@ -236,7 +264,7 @@ export class TrafficPainter {
       ctx.lineTo(xs[i] + dir[0] * (a + HEADING_LINE_PX), ys[i] + dir[1] * (a + HEADING_LINE_PX));
     }
     ctx.strokeStyle = TRAFFIC_FILL;
-    ctx.lineWidth = 1.5;
+    ctx.lineWidth = HEADING_LINE_WIDTH_PX;
     ctx.stroke();
 
     // Symbols and hulls of the traffic ships, one path.
@@ -273,7 +301,7 @@ export class TrafficPainter {
       ctx.stroke();
     }
 
-    const events = this.drawEvents(ctx, view);
+    const events = withEvents ? this.drawEvents(ctx, view) : this.eventsDrawn;
     this.last = { drawn, hulls, symbols, events };
     return this.last;
   }
@@ -290,10 +318,15 @@ export class TrafficPainter {
     return r < 0 || r >= this.drawnCount ? null : { x: this.xs[r], y: this.ys[r] };
   }
 
-  /** Event markers, one path per kind (a diamond for an alarm, a crossed circle otherwise). */
-  private drawEvents(ctx: Canvas2D, view: MapViewport): number {
+  /**
+   * Event markers, one path per kind (a diamond for an alarm, a crossed circle otherwise), onto
+   * `ctx` (cleared, CSS px); returns how many were in view.
+   */
+  drawEvents(ctx: Canvas2D, view: MapViewport): number {
     let count = 0;
-    const p = this.proj;
+    const p = this.proj.set(view);
+    this.eventsView = { ...view };
+    this.eventsDirty = false;
     for (const kind of EVENT_KINDS) {
       ctx.beginPath();
       let any = false;
@@ -311,11 +344,23 @@ export class TrafficPainter {
       ctx.lineWidth = 2;
       ctx.stroke();
     }
+    this.eventsDrawn = count;
+    if (this.last.events !== count) this.last = { ...this.last, events: count };
     return count;
   }
 }
 
 const EVENT_KINDS: readonly MapEventKind[] = ['cpa_alarm', 'collision', 'grounding'];
+
+function sameView(a: MapViewport, b: MapViewport): boolean {
+  return (
+    a.centerLatDeg === b.centerLatDeg &&
+    a.centerLngDeg === b.centerLngDeg &&
+    a.zoom === b.zoom &&
+    a.widthPx === b.widthPx &&
+    a.heightPx === b.heightPx
+  );
+}
 
 function eventMarker(ctx: Canvas2D, kind: MapEventKind, x: number, y: number, r: number): void {
   if (kind === 'cpa_alarm') {

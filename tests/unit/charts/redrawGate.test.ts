@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { RedrawGate } from '../../../src/charts/redrawGate';
+import { NEXT_FRAME_MS, RedrawGate } from '../../../src/charts/redrawGate';
 
 describe('RedrawGate', () => {
   it('draws each chart at most every 100 ms and at most one chart per frame, whatever the frame rate', () => {
@@ -44,5 +44,22 @@ describe('RedrawGate', () => {
     expect(gate.next(40, 0b01).chart).toBe(0);
     gate.newFrame();
     expect(gate.next(100, 0b11).chart).toBe(1);
+  });
+
+  it('asks mayDraw only when a chart is due, and a refusal keeps it due for the next frame', () => {
+    const gate = new RedrawGate(2, 100);
+    let asked = 0;
+    let allow = false;
+    const mayDraw = () => (asked++, allow);
+    expect(gate.next(0, 0, mayDraw).chart).toBe(-1);
+    expect(asked).toBe(0); // nothing out of date: the slot is not asked for
+    expect(gate.next(0, 0b01, mayDraw)).toEqual({ chart: -1, waitMs: NEXT_FRAME_MS });
+    expect(asked).toBe(1);
+    gate.newFrame();
+    allow = true;
+    expect(gate.next(17, 0b01, mayDraw).chart).toBe(0); // the refused chart was not marked drawn
+    gate.newFrame();
+    expect(gate.next(40, 0b01, mayDraw)).toEqual({ chart: -1, waitMs: 77 });
+    expect(asked).toBe(2); // not due yet: not asked
   });
 });

@@ -1,7 +1,12 @@
 import { describe, expect, it } from 'vitest';
 
 import type { ShipSnapshot, WorldSnapshot } from '../../../../src/sim/ship';
-import { TrafficPainter, type Canvas2D } from '../../../../src/map/traffic/trafficPainter';
+import {
+  REDRAW_NOW_PX,
+  SUBPIXEL_REDRAW_MS,
+  TrafficPainter,
+  type Canvas2D,
+} from '../../../../src/map/traffic/trafficPainter';
 import type { MapViewport } from '../../../../src/map/traffic/webMercator';
 import { metresPerPixel } from '../../../../src/map/hull';
 
@@ -155,5 +160,48 @@ describe('TrafficPainter', () => {
     expect(p.changedSinceDraw(v)).toBe(false);
     // Skipped draws keep the hit test on the drawn positions.
     expect(p.hitTest(400, 300)).toBe(7);
+  });
+
+  it(`draws a sub-pixel move only ${SUBPIXEL_REDRAW_MS} ms after the last draw, a move of ${REDRAW_NOW_PX} px or more at once`, () => {
+    const p = new TrafficPainter();
+    const v = view(12);
+    const mpp = metresPerPixel(1.25, 12);
+    const at = (northPx: number) => ({ ...ship(7, 1.25 + (northPx * mpp) / 111_320, 103.9), speedKn: 12 });
+    p.update(snap([at(0)]));
+    p.draw(fakeCtx().ctx, v);
+    p.update(snap([at(0.5)]));
+    expect(p.changedSinceDraw(v, 16)).toBe(false); // half a pixel, a frame after the draw: later
+    expect(p.changedSinceDraw(v, SUBPIXEL_REDRAW_MS - 1)).toBe(false);
+    expect(p.changedSinceDraw(v, SUBPIXEL_REDRAW_MS)).toBe(true);
+    p.update(snap([at(0.1)]));
+    expect(p.changedSinceDraw(v, 10 * SUBPIXEL_REDRAW_MS)).toBe(false); // below a quarter pixel: never
+    p.update(snap([at(1.5)]));
+    expect(p.changedSinceDraw(v, 0)).toBe(true); // a pixel and a half: at once
+    p.update(snap([at(0)]));
+    p.setStyle([], [7]);
+    expect(p.changedSinceDraw(v, 0)).toBe(true); // a style change: at once
+  });
+
+  it('draws the event markers on their own layer when asked, only again when they or the view change', () => {
+    const p = new TrafficPainter();
+    const v = view(11);
+    p.update(snap(grid));
+    p.setEvents([
+      { id: 1, kind: 'cpa_alarm', latDeg: 1.25, lngDeg: 103.9 },
+      { id: 2, kind: 'collision', latDeg: 1.26, lngDeg: 103.91 },
+    ]);
+    expect(p.eventsChangedSince(v)).toBe(true);
+    const layer = fakeCtx();
+    expect(p.drawEvents(layer.ctx, v)).toBe(2);
+    expect(layer.calls.stroke).toBe(2); // one path per kind
+    expect(p.eventsChangedSince(v)).toBe(false);
+    const ships = fakeCtx();
+    expect(p.draw(ships.ctx, v, false).events).toBe(2); // counted, not drawn again
+    expect(ships.calls.stroke).toBe(3); // vectors, heading lines, edges: no marker path
+    expect(p.eventsChangedSince({ ...v, zoom: 12 })).toBe(true);
+    p.setEvents([{ id: 1, kind: 'cpa_alarm', latDeg: 1.25, lngDeg: 103.9 }]);
+    expect(p.eventsChangedSince(v)).toBe(true);
+    expect(p.drawEvents(fakeCtx().ctx, v)).toBe(1);
+    expect(p.draw(fakeCtx().ctx, v, false).events).toBe(1);
   });
 });
