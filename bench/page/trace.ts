@@ -14,7 +14,8 @@
  * --dir DIR (a prebuilt folder with source maps instead of dist-trace/), --top K (rows per table),
  * --categories a,b (more trace categories, e.g. disabled-by-default-skia), --css TEXT (a style
  * sheet added to the page before the case: try a layer split without a rebuild), --canvases (2D
- * context calls per second per canvas, before the trace).
+ * context calls per second per canvas, before the trace), --cpu (CPU ms per wall second per thread
+ * from /proc, --cpu-rounds N windows; --cpu-only: no trace and profile after it).
  */
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
@@ -107,6 +108,10 @@ async function main(): Promise<void> {
       for (const line of await page.evaluate(canvasReport, win0.wallMs)) process.stdout.write(`  ${line}\n`);
       process.stdout.write('\n');
     }
+    if (argv.includes('--cpu')) {
+      process.stdout.write((await cpuTable(browser, page, Number(opt('--cpu-rounds') ?? 1))) + '\n\n');
+      if (argv.includes('--cpu-only')) return void (await context.close());
+    }
     log(`tracing ${SHIPS} × ${SCALE} for ${WALL_S} s …`);
     await browser.startTracing(page, { categories: CATEGORIES.split(',') });
     const win = await page.evaluate(countFrames, WALL_S * 1000);
@@ -141,6 +146,111 @@ function countFrames(ms: number): Promise<{ frames: number; wallMs: number }> {
       frames++;
       if (now - start < ms) requestAnimationFrame(frame);
       else done({ frames, wallMs: now - start });
+    };
+    requestAnimationFrame(frame);
+  });
+}
+
+interface ThreadCpu {
+  readonly pid: number;
+  readonly name: string;
+  readonly ms: number;
+}
+
+/** CPU time so far of every thread of the browser's processes, from /proc (Linux), ms. */
+async function threadCpu(browser: import('@playwright/test').Browser): Promise<Map<string, ThreadCpu>> {
+  const cdp = await browser.newBrowserCDPSession();
+  const info = (await cdp.send('SystemInfo.getProcessInfo')) as {
+    processInfo: { type: string; id: number }[];
+  };
+  await cdp.detach();
+  const tick = 1000 / 100; // USER_HZ
+  const out = new Map<string, ThreadCpu>();
+  for (const p of info.processInfo) {
+    let tids: string[] = [];
+    try {
+      tids = readdirSync(`/proc/${p.id}/task`);
+    } catch {
+      continue;
+    }
+    for (const tid of tids) {
+      try {
+        const stat = readFileSync(`/proc/${p.id}/task/${tid}/stat`, 'utf8');
+        const after = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+        const comm = readFileSync(`/proc/${p.id}/task/${tid}/comm`, 'utf8').trim();
+        out.set(`${p.id}/${tid}`, {
+          pid: p.id,
+          name: `${p.type}/${comm}`,
+          ms: (Number(after[11]) + Number(after[12])) * tick,
+        });
+      } catch {
+        /* the thread ended */
+      }
+    }
+  }
+  return out;
+}
+
+/**
+ * CPU time per wall second of each thread kind over --wall seconds (the renderer's main thread,
+ * its compositor and raster workers, the encounter worker, the GPU process's compositor): CPU the
+ * page needs, which a loaded machine stretches far less than frame intervals. Also the window's
+ * frame intervals, for context.
+ */
+async function cpuTable(
+  browser: import('@playwright/test').Browser,
+  page: Page,
+  rounds: number,
+): Promise<string> {
+  const sums = new Map<string, number[]>();
+  const frames: string[] = [];
+  for (let r = 0; r < rounds; r++) {
+    const c0 = await threadCpu(browser);
+    const t0 = Date.now();
+    const win = await page.evaluate(collectIntervals, WALL_S * 1000);
+    const c1 = await threadCpu(browser);
+    const wallS = (Date.now() - t0) / 1000;
+    const by = new Map<string, number>();
+    for (const [k, v] of c1) by.set(v.name, (by.get(v.name) ?? 0) + (v.ms - (c0.get(k)?.ms ?? 0)) / wallS);
+    for (const [name, ms] of by) (sums.get(name) ?? (sums.set(name, []), sums.get(name)!)).push(ms);
+    const sorted = [...win].sort((a, b) => a - b);
+    const q = (p: number) =>
+      sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))] ?? NaN;
+    frames.push(
+      `${win.length} frames, p50 ${q(50).toFixed(1)} / p95 ${q(95).toFixed(1)} ms, > 20 ms ${((100 * win.filter((x) => x > 20).length) / Math.max(1, win.length)).toFixed(0)} %`,
+    );
+  }
+  const lines = [
+    `CPU ms per wall second by thread (${rounds} × ${WALL_S} s; mean, then each round): ${frames.join('; ')}`,
+  ];
+  const rows = [...sums.entries()]
+    .map(([name, v]) => ({ name, v, mean: v.reduce((a, b) => a + b, 0) / v.length }))
+    .filter((r) => r.mean >= 1)
+    .sort((a, b) => b.mean - a.mean);
+  for (const r of rows)
+    lines.push(
+      `  ${r.mean.toFixed(0).padStart(6)}  ${r.name.padEnd(44)} ${r.v.map((x) => x.toFixed(0)).join(' ')}`,
+    );
+  lines.push(
+    `  ${rows
+      .reduce((a, r) => a + r.mean, 0)
+      .toFixed(0)
+      .padStart(6)}  all threads`,
+  );
+  return lines.join('\n');
+}
+
+/** rAF intervals over `ms` of wall time. */
+function collectIntervals(ms: number): Promise<number[]> {
+  return new Promise((done) => {
+    const out: number[] = [];
+    const start = performance.now();
+    let last = -1;
+    const frame = (now: number) => {
+      if (last >= 0) out.push(now - last);
+      last = now;
+      if (now - start < ms) requestAnimationFrame(frame);
+      else done(out);
     };
     requestAnimationFrame(frame);
   });

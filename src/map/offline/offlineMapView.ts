@@ -24,6 +24,7 @@ import type { WorldSnapshot } from '../../sim/ship';
 import type { MapAnnotation, MapEventMarker, MapShipStyle, MapView } from '../mapView';
 import { unwrappedLngs, type GeoBounds } from '../traffic/bounds';
 import type { DrawStats } from '../traffic/trafficPainter';
+import { redrawMinPx, screenMovePx } from '../redrawRule';
 import { TrafficScene } from '../traffic/trafficScene';
 import { TrafficCanvasLayer } from './trafficCanvasLayer';
 import { shipColor } from '../../style/palette';
@@ -59,6 +60,8 @@ interface ShipDrawing {
   readonly outlineLatLngs: L.LatLng[];
   readonly outline: L.Polygon;
   readonly color: string;
+  /** performance.now() when the outline or the trail's tail was last moved on the map. */
+  movedAtMs: number;
 }
 
 /** Points per trail chunk: the per-frame cost of extending a trail is bounded by this. */
@@ -305,7 +308,7 @@ export class OfflineMapView implements MapView {
           fillOpacity: 0.9,
           interactive: false,
         }).addTo(map);
-        return { chunks: [], outlineLatLngs: [], outline, color };
+        return { chunks: [], outlineLatLngs: [], outline, color, movedAtMs: -Infinity };
       },
       added: () => this.bringShipsToFront(),
       appendTrail: (d, p) => {
@@ -321,9 +324,13 @@ export class OfflineMapView implements MapView {
         const last = d.chunks.at(-1);
         const tail = last?.latlngs.at(-1);
         if (!last || !tail) return;
+        const now = performance.now();
+        // Not moved enough to see (redrawRule.ts): the tail stays as drawn until it has.
+        if (screenMovePx(tail, p, map.getZoom()) < redrawMinPx(now - d.movedAtMs)) return;
         tail.lat = p.lat;
         tail.lng = p.lng;
         last.line.setLatLngs(last.latlngs);
+        d.movedAtMs = now;
       },
       rebuildTrail: (d, points) => {
         for (const c of d.chunks) c.line.remove();
@@ -336,16 +343,25 @@ export class OfflineMapView implements MapView {
       },
       setOutline: (d, points) => {
         const ll = d.outlineLatLngs;
+        const now = performance.now();
         if (ll.length !== points.length) {
           ll.length = 0;
           for (const p of points) ll.push(L.latLng(p.lat, p.lng));
         } else {
+          // Not moved enough to see (redrawRule.ts): the outline stays as drawn until it has — a
+          // tenth of a pixel would redraw the ship canvas and re-composite the map for nothing.
+          const zoom = map.getZoom();
+          const minPx = redrawMinPx(now - d.movedAtMs);
+          let i = 0;
+          while (i < points.length && screenMovePx(ll[i], points[i], zoom) < minPx) i++;
+          if (i === points.length) return;
           for (let i = 0; i < points.length; i++) {
             ll[i].lat = points[i].lat;
             ll[i].lng = points[i].lng;
           }
         }
         d.outline.setLatLngs(ll);
+        d.movedAtMs = now;
       },
       // The symbol gets a light halo so it reads on land and sea alike.
       setOutlineKind: (d, kind) =>

@@ -26,6 +26,7 @@ import {
   bearingToScreen,
 } from './glyphs';
 import { ShipColumns, readShipColumns } from './shipColumns';
+import { redrawMinPx } from '../redrawRule';
 import { ScreenProjection, type MapViewport } from './webMercator';
 
 export type Canvas2D = Pick<
@@ -62,19 +63,13 @@ const EVENT_COLOUR: Record<MapEventKind, string> = {
 /** Ships further than this outside the view are not drawn (their vectors rarely reach in). */
 const CULL_MARGIN_PX = 60;
 /**
- * A new snapshot is drawn only when some ship's centre, vector tip or bow moved at least this far
- * on screen since the last draw (CSS px): below it the picture is the same to the eye, and a
- * 5 000-ship fleet at ×1 moves a fraction of a pixel per frame.
+ * A new snapshot is drawn only when some ship's centre, vector tip or bow moved far enough on
+ * screen since the last draw (redrawRule.ts: a pixel at once, a quarter pixel after 100 ms): a
+ * 5 000-ship fleet at ×1 moves a fraction of a pixel per frame, and at ×10 some ship's vector tip
+ * always moves a quarter pixel within 2–3 frames, while a 1 000-ship redraw costs milliseconds of
+ * canvas raster.
  */
-export const REDRAW_MIN_PX = 0.25;
-/**
- * A move of REDRAW_MIN_PX up to REDRAW_NOW_PX is drawn only once SUBPIXEL_REDRAW_MS have passed
- * since the last draw: a sub-pixel step shown a tenth of a second late looks the same, and a
- * 1 000-ship redraw costs milliseconds of canvas raster (at ×10 some ship's vector tip always
- * moves a quarter pixel within 2–3 frames). A move of a pixel or more is drawn at once.
- */
-export const REDRAW_NOW_PX = 1;
-export const SUBPIXEL_REDRAW_MS = 100;
+export { REDRAW_MIN_PX, REDRAW_NOW_PX, SUBPIXEL_REDRAW_MS } from '../redrawRule';
 /**
  * Heading lines are 1 CSS px wide: at one device pixel per CSS pixel Skia draws a 1 px stroke as a
  * hairline, ~10× cheaper than the 1.5 px stroke it was (measured in headless Chromium: 1 000
@@ -132,15 +127,15 @@ export class TrafficPainter {
   /**
    * Whether drawing now would change the picture: the view, the style, the events or the number
    * of ships changed, or some ship moved on screen (its centre, the tip of its speed vector or its
-   * bow) since the last draw — REDRAW_NOW_PX or more, or REDRAW_MIN_PX or more once
-   * `msSinceDraw` ≥ SUBPIXEL_REDRAW_MS (the caller's clock; Infinity: any quarter pixel).
+   * bow) since the last draw by redrawMinPx(msSinceDraw) or more (the caller's clock; Infinity:
+   * any quarter pixel).
    * Allocates nothing.
    */
   changedSinceDraw(view: MapViewport, msSinceDraw = Infinity): boolean {
     const last = this.drawnView;
     if (this.dirty || !last || this.cols.count !== this.drawnShips) return true;
     if (!sameView(last, view)) return true;
-    const eps = msSinceDraw >= SUBPIXEL_REDRAW_MS ? REDRAW_MIN_PX : REDRAW_NOW_PX;
+    const eps = redrawMinPx(msSinceDraw);
     const c = this.cols;
     const p = this.proj.set(view);
     const { xs, ys, dir } = this;
