@@ -4,7 +4,8 @@
  * keeps the newest MAX_LISTED in the DOM and says how many older ones there are. New events are
  * put in the DOM at most every FLUSH_MS (dense traffic brings some with every encounter check,
  * several a second: one insertion for all of them), the first of a quiet spell at once, and
- * not in a frame another heavy view job has taken (frame/frameSlot.ts).
+ * not in a frame another heavy view job has taken (frame/frameSlot.ts); after one that replaced the
+ * whole list (hundreds of alarms a second), not for FULL_FLUSH_MS.
  */
 import type { AlarmEvent } from '../app/alarms';
 import type { AlarmsView } from '../app/trafficPanels';
@@ -13,6 +14,8 @@ import { frameSlot } from '../frame/frameSlot';
 export const MAX_LISTED = 200;
 /** Shortest time between two insertions into the list, ms. */
 export const FLUSH_MS = 500;
+/** … after an insertion that replaced the whole list (dense traffic: nobody reads 200 a second), ms. */
+export const FULL_FLUSH_MS = 1000;
 const PAUSE_KEY = 'mts.pauseOnAlarm';
 
 export interface AlarmsList extends AlarmsView {
@@ -77,6 +80,7 @@ export function mountAlarmsList(container: HTMLElement, storage: Storage | null 
   let pending: AlarmEvent[] = [];
   let flushTimer = 0;
   let lastFlushMs = -Infinity;
+  let lastFlushFull = false;
 
   function flush(): void {
     flushTimer = 0;
@@ -89,7 +93,8 @@ export function mountAlarmsList(container: HTMLElement, storage: Storage | null 
     const items = document.createDocumentFragment();
     const fresh = sorted.slice(-MAX_LISTED).reverse();
     for (const e of fresh) items.append(item(e));
-    if (fresh.length >= MAX_LISTED) {
+    lastFlushFull = fresh.length >= MAX_LISTED;
+    if (lastFlushFull) {
       shown.clear();
       list.replaceChildren(items);
     } else {
@@ -112,17 +117,22 @@ export function mountAlarmsList(container: HTMLElement, storage: Storage | null 
     else flushTimer = window.setTimeout(flushInSlot, 16);
   }
 
-  function item(e: AlarmEvent): HTMLLIElement {
-    const li = document.createElement('li');
-    li.className = `alarm alarm-${e.kind}`;
-    const text = document.createElement('span');
-    text.id = `alarm-${e.id}`;
-    text.textContent = describeAlarm(e);
+  /** One item's shape, cloned per event (cheaper than building each from createElement calls). */
+  const template = document.createElement('li');
+  {
     const b = document.createElement('button');
     b.type = 'button';
     b.textContent = 'Show';
-    b.setAttribute('aria-describedby', text.id);
-    li.append(text, ' ', b);
+    template.append(document.createElement('span'), ' ', b);
+  }
+
+  function item(e: AlarmEvent): HTMLLIElement {
+    const li = template.cloneNode(true) as HTMLLIElement;
+    li.className = `alarm alarm-${e.kind}`;
+    const text = li.firstElementChild as HTMLElement;
+    text.id = `alarm-${e.id}`;
+    text.textContent = describeAlarm(e);
+    li.lastElementChild!.setAttribute('aria-describedby', text.id);
     return li;
   }
 
@@ -148,7 +158,7 @@ export function mountAlarmsList(container: HTMLElement, storage: Storage | null 
         pending = pending.slice(-MAX_LISTED);
       }
       if (flushTimer) return;
-      const waitMs = lastFlushMs + FLUSH_MS - performance.now();
+      const waitMs = lastFlushMs + (lastFlushFull ? FULL_FLUSH_MS : FLUSH_MS) - performance.now();
       if (waitMs <= 0) flushInSlot();
       else flushTimer = window.setTimeout(flushInSlot, waitMs);
     },
