@@ -21,7 +21,12 @@
  * side in the same run, case by case), --no-build, --profile (CPU profile and allocation sampling
  * per case: top functions printed, .cpuprofile files under bench-results/page/),
  * --long [HOURS] (instead of the cases: one run of --long-ships (default 10) ships at ×100 for HOURS
- * simulated hours (default 6; 36 s wall per hour), with frame time and heap per simulated hour).
+ * simulated hours (default 6; 36 s wall per hour), with frame time and heap per simulated hour;
+ * --heap-snapshots adds heap snapshots at hour 0, hour 1 and the end, written under
+ * bench-results/page/ and compared by owner; --long-ships N for the fleet size).
+ * --world-worker (issue 10.5: after the cases, the world-host trial of bench/page/worker/cases.ts —
+ * a bench-only page with the World on the main thread or in a Worker; --ww-cases 1000x10,5000x1
+ * (default the brief's four), --ww-reps N (default 2, ABBA order), --ww-only (no app cases)).
  */
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -31,6 +36,7 @@ import config from '../../playwright.config';
 import { benchScenario, BENCH_CENTER } from './scenario';
 import { serveDir } from './server';
 import { firstInteractiveMs, percentile, type LongTask } from './stats';
+import { formatHeapDiff, takeHeapSnapshot, type HeapSummary } from './heapSnapshot';
 import {
   formatCases,
   formatLong,
@@ -40,6 +46,7 @@ import {
   type BuildStartup,
   type LongFigures,
 } from './report';
+import { buildWorldHostPage, formatWorldHost, worldHostBench, WORLD_HOST_CASES } from './worker/cases';
 
 const argv = process.argv.slice(2);
 const flag = (name: string) => argv.includes(name);
@@ -49,7 +56,8 @@ const opt = (name: string): string | undefined => {
 };
 const list = (name: string, dflt: number[]) => (opt(name) ? opt(name)!.split(',').map(Number) : dflt);
 
-const SHIPS = list('--ships', [1, 10, 100, 1000, 5000]);
+const WORLD_WORKER = flag('--world-worker');
+const SHIPS = flag('--ww-only') ? [] : list('--ships', [1, 10, 100, 1000, 5000]);
 const SCALES = list('--scales', [1, 10, 100]);
 const WALL_S = Number(opt('--wall') ?? 4);
 const JSON_OUT = flag('--json');
@@ -57,6 +65,8 @@ const PROFILE = flag('--profile');
 const LONG = flag('--long');
 const LONG_HOURS = Number(opt('--long') ?? 6);
 const LONG_SHIPS = Number(opt('--long-ships') ?? 10);
+/** --long: heap snapshots at hour 0, hour 1 and the end, compared by owner (heapSnapshot.ts). */
+const HEAP_SNAPSHOTS = flag('--heap-snapshots');
 /** The measured build's port; a --before build is served on the port below it. */
 const PORT = Number(opt('--port') ?? 4299);
 const ROOT = resolve(import.meta.dirname, '../..');
@@ -82,6 +92,7 @@ async function main(): Promise<void> {
       stdio: ['ignore', 'ignore', 'inherit'],
     });
   }
+  if (WORLD_WORKER && measureThis && !flag('--no-build')) buildWorldHostPage(ROOT, dist);
   if (measureThis) builds.push({ label: builds.length ? 'after' : 'this', dir: dist, port: PORT });
   const servers = await Promise.all(builds.map((b) => serveDir(b.dir, b.port)));
   const launch = config.use?.launchOptions ?? {};
@@ -114,6 +125,17 @@ async function main(): Promise<void> {
       out.startup = startup;
       out.cases = cases;
       if (!JSON_OUT) process.stdout.write(formatStartup(startup) + '\n\n' + formatCases(cases) + '\n');
+      if (WORLD_WORKER && measureThis) {
+        const wwCases = opt('--ww-cases')
+          ? opt('--ww-cases')!
+              .split(',')
+              .map((c) => c.split('x').map(Number) as [number, number])
+          : WORLD_HOST_CASES;
+        const deps = { browser, port: PORT, wallS: WALL_S, frameFigures, metrics, log };
+        const worldHost = await worldHostBench(deps, wwCases, Number(opt('--ww-reps') ?? 2));
+        out.worldHost = worldHost;
+        if (!JSON_OUT) process.stdout.write('\n' + formatWorldHost(worldHost) + '\n');
+      }
     }
     out.totalWallS = Math.round((Date.now() - t0) / 1000);
     writeFileSync(join(OUT_DIR, LONG ? 'long.json' : 'last.json'), JSON.stringify(out, null, 2));
@@ -488,6 +510,8 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
           (window as unknown as { __mts: { snapshot(): { tS: number } | null } }).__mts.snapshot()?.tS ?? 0,
       );
     let heapSamples: number[] = [];
+    let m0 = await metrics(cdp);
+    const snapshots: { label: string; summary: HeapSummary }[] = [];
     for (let h = 0; h <= hours; h++) {
       // hour 0: the first HOUR0_S simulated seconds (the reference before anything has filled up)
       while ((await simNow()) < (h === 0 ? HOUR0_S : h * 3600)) {
@@ -502,8 +526,12 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
       });
       const intervals: number[] = [];
       for (let i = 1; i < frames.length; i += 2) intervals.push(frames[i]);
+      // main-thread time per frame over the hour (CPU spent, less moved by a loaded machine than rAF gaps)
+      const m1 = await metrics(cdp);
+      const perFrame = (k: string) => (((m1[k] ?? 0) - (m0[k] ?? 0)) * 1000) / Math.max(1, intervals.length);
       await cdp.send('HeapProfiler.collectGarbage');
       const gcHeap = ((await metrics(cdp)).JSHeapUsedSize ?? 0) / 1048576;
+      const usage = (await cdp.send('Runtime.getHeapUsage')) as { backingStorageSize?: number };
       perHour.push({
         hour: h,
         frames: intervals.length,
@@ -520,11 +548,35 @@ async function longRun(browser: Browser, b: Build, n: number, hours: number): Pr
         chartPoints: await page.evaluate(() =>
           (window as unknown as { __mts: { chartPoints(c: string): number } }).__mts.chartPoints('heading'),
         ),
+        buffersAfterGcMB: (usage.backingStorageSize ?? Number.NaN) / 1048576,
+        scriptMsPerFrame: perFrame('ScriptDuration'),
+        taskMsPerFrame: perFrame('TaskDuration'),
+        recordedRows: await page.evaluate(
+          () => (window as unknown as { __mts: { recordedRows?(): number } }).__mts.recordedRows?.() ?? -1,
+        ),
       });
+      if (HEAP_SNAPSHOTS && (h === 0 || h === 1 || h === hours)) {
+        const path = join(OUT_DIR, `long-${b.label}-hour${h}.heapsnapshot`);
+        snapshots.push({ label: `hour ${h}`, summary: await takeHeapSnapshot(cdp, path) });
+        log(`  heap snapshot: ${path}`);
+      }
       heapSamples = [];
+      m0 = await metrics(cdp);
       log(`  hour ${h}: p95 ${perHour.at(-1)!.p95Ms.toFixed(1)} ms, heap after GC ${gcHeap.toFixed(1)} MB`);
     }
-    return { build: b.label, ships: n, scale: 100, hours: perHour };
+    const heapDiffs: string[] = [];
+    const [s0, s1] = snapshots;
+    const end = snapshots.at(-1);
+    if (s0 && s1) heapDiffs.push(formatHeapDiff(s0.label, s0.summary, s1.label, s1.summary));
+    if (s0 && end && end !== s1) heapDiffs.push(formatHeapDiff(s0.label, s0.summary, end.label, end.summary));
+    if (s1 && end && end !== s1) heapDiffs.push(formatHeapDiff(s1.label, s1.summary, end.label, end.summary));
+    return {
+      build: b.label,
+      ships: n,
+      scale: 100,
+      hours: perHour,
+      ...(heapDiffs.length ? { heapDiffs } : {}),
+    };
   } finally {
     await close();
   }

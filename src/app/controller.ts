@@ -168,6 +168,11 @@ export class Controller implements SimCommands {
     return this.world;
   }
 
+  /** The ships of the run going now (null when idle), read-only: a late start-on-land check reads them. */
+  get runShips(): readonly ScenarioShip[] | null {
+    return this.world ? (this.scenario?.ships ?? null) : null;
+  }
+
   /** Ship 0's name in a loaded file (null: the form's own ship). */
   get loadedShipName(): string | null {
     return this.template?.ship.name ?? null;
@@ -490,6 +495,11 @@ export class Controller implements SimCommands {
     return this.recording.trackCsv();
   }
 
+  /** Track CSV rows the run holds, all ships (the long-run benchmark's figure). */
+  recordedRows(): number {
+    return this.recording.trackRowCount;
+  }
+
   /** What "Export track CSV" left out to keep memory bounded (trackRecorder.ts), or null. */
   trackCsvNote(): string | null {
     return this.recording.trackCsvNote();
@@ -500,7 +510,7 @@ export class Controller implements SimCommands {
     if (!this.world || !this.scenario) return null;
     const own = this.scenario.ships[0];
     return {
-      track: this.recording.ownTrack,
+      track: this.recording.ownTrackCopy(),
       name: own.name,
       modelType: own.model.type,
       lengthM: own.lengthM,
