@@ -98,6 +98,22 @@ export class ShipLayers<G> {
     if (this.last) for (const s of this.last.ships) this.drawOutline(s);
   }
 
+  /**
+   * Moves every trail by whole turns of 360° so its tail is within 180° of `refLngDeg` (the view's
+   * centre), and redraws what moved. Trails keep a continuous longitude across the antimeridian;
+   * after a view jump of more than 180° (a fit to the fleet, a typed position) they would otherwise
+   * sit 360° from the view and from the ships the traffic canvas draws near it.
+   */
+  recentre(refLngDeg: number): void {
+    let moved = false;
+    for (const d of this.ships.values()) {
+      if (!d.trail.moveNear(refLngDeg)) continue;
+      this.drawer.rebuildTrail(d.graphics, d.trail.points);
+      moved = true;
+    }
+    if (moved) this.redrawOutlines();
+  }
+
   /** Removes every ship and trail. */
   clear(): void {
     for (const index of [...this.ships.keys()]) this.removeShip(index);

@@ -132,6 +132,7 @@ export class OfflineMapView implements MapView {
     });
     // The heading symbol's size is fixed in pixels: redraw outlines when the scale changes.
     this.map.on('zoomend', () => this.ships.redrawOutlines());
+    this.map.on('moveend', () => this.ships.recentre(this.map.getCenter().lng));
     // Wind and current arrows at the steered ship, a fixed size in pixels: redrawn on zoom too.
     this.arrows = new EnvironmentArrows({
       zoom: () => this.map.getZoom(),

@@ -184,6 +184,34 @@ describe('ShipLayers', () => {
     expect(log).toHaveLength(2);
   });
 
+  it('recentre moves a trail and its outline by 360° to the view after a jump past the antimeridian', () => {
+    const { layers, ships, log } = layersWith();
+    // A ship sailing east across 180°: its trail keeps a continuous longitude (past 180).
+    let p = { lat: 0, lng: 179.99 };
+    let last = p;
+    for (let k = 0; k < 4; k++) {
+      layers.update(world(ship(0, p, 90)));
+      last = p;
+      p = geo.computeOffset(p, 800, 90);
+    }
+    const g = ships[0];
+    expect(g.path.at(-1)!.lng).toBeGreaterThan(180);
+    // The view stays near the trail: nothing moves, nothing is redrawn.
+    log.length = 0;
+    layers.recentre(179);
+    expect(log).toEqual([]);
+    // The view jumped to −179.5 (east of the antimeridian, as the traffic canvas draws the ship).
+    layers.recentre(-179.5);
+    expect(log).toEqual(['rebuild 0', 'outline 0']);
+    const tail = g.path.at(-1)!;
+    expect(Math.abs(tail.lng - -179.5)).toBeLessThan(180);
+    // …at the ship's own position (the snapshot's longitude, east of 180° written as −179.99…).
+    expect(last.lng).toBeLessThan(0);
+    expect(tail.lng).toBeCloseTo(last.lng, 9);
+    // The outline (a symbol a few px wide at zoom 5: under a degree) is redrawn round the moved tail.
+    for (const q of g.outline) expect(Math.abs(q.lng - tail.lng)).toBeLessThan(1);
+  });
+
   it('tells the provider when a new ship is registered (it is then the last of the graphics)', () => {
     const fake = fakeDrawer();
     const seen: number[][] = [];
