@@ -6,7 +6,8 @@ import './ui/layout.css';
 import { Controller, INVALID_INPUTS_MESSAGE, type LoadedState, type RunState } from './app/controller';
 import { DEFAULT_DT_S } from './app/defaults';
 import { clearSavedRun, loadSession } from './app/session';
-import { pilotRouteDeg, recordedAtCheckpoint, restoreRun, type RestoreInfo } from './app/runRestore';
+import { pilotRouteDeg, restoreRun, type RestoreInfo } from './app/runRestore';
+import { runToRestore } from './app/runTail';
 import { openRunStore } from './app/runStore';
 import { SessionSaver, newSessionKey, type SaveStats } from './app/sessionSaver';
 
@@ -482,7 +483,7 @@ void createMapView($('map'), mapOptions(loadMapSettings()))
       if (storedRead) {
         const got = await storedRead;
         readMs = got.readMs;
-        run = { scenario: recordedAtCheckpoint(got.cp), stepCount: got.cp.stepCount, checkpoint: got.cp };
+        run = { ...runToRestore(got.cp, saved?.stored?.tail), checkpoint: got.cp };
       }
       if (run && run.stepCount > 0) {
         const s = run.scenario;

@@ -10,6 +10,7 @@
 import { validateScenario, type Scenario } from '../io/scenario';
 import { encodePackedCheckpoint, packedByteLength } from '../sim/packedCheckpoint';
 import { parseRunCheckpoint, type RunCheckpoint } from './runRestore';
+import { parseRunTail, type RunTail } from './runTail';
 
 const KEY = 'mts.session.v1';
 
@@ -20,6 +21,8 @@ export const MAX_SESSION_CHECKPOINT_CHARS = 4_000_000;
 export interface StoredRunPointer {
   readonly key: string;
   readonly stepCount: number;
+  /** How far the run had got since, and the commands to replay after the checkpoint (runTail.ts). */
+  readonly tail?: RunTail;
 }
 
 export interface SavedSession {
@@ -87,8 +90,10 @@ export function loadSession(storage: Storage): SavedSession | null {
   const out: SavedSession = { texts };
   if (typeof r.timeScale === 'number') out.timeScale = r.timeScale;
   const p = r.stored;
-  if (p && typeof p.key === 'string' && typeof p.stepCount === 'number' && p.stepCount >= 0)
-    out.stored = { key: p.key, stepCount: Math.floor(p.stepCount) };
+  if (p && typeof p.key === 'string' && typeof p.stepCount === 'number' && p.stepCount >= 0) {
+    const tail = parseRunTail(p.tail);
+    out.stored = { key: p.key, stepCount: Math.floor(p.stepCount), ...(tail ? { tail } : {}) };
+  }
   if (r.run && typeof r.run.stepCount === 'number' && r.run.stepCount >= 0) {
     try {
       const checkpoint = parseRunCheckpoint(r.run.checkpoint);

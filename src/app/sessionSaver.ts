@@ -12,6 +12,7 @@ import type { World } from '../sim/world';
 import { SessionCheckpoints, type RunCheckpoint } from './runRestore';
 import type { RunStore } from './runStore';
 import { saveSession, type StoredRunPointer } from './session';
+import { runTail } from './runTail';
 
 /** What the saver reads from the page's run (the controller). */
 export interface SessionRun {
@@ -63,6 +64,10 @@ export class SessionSaver {
   private lastSaveMs = 0;
   private written = 0;
   private writtenStepCount: number | null = null;
+  /** The step of this run's last checkpoint the store has written (null: none yet). */
+  private completedStep: number | null = null;
+  /** The step of this run's first checkpoint put in the store (what it holds before any is written). */
+  private firstPutStep: number | null = null;
   private readonly now: () => number;
 
   constructor(private readonly deps: SessionSaverDeps) {
@@ -93,7 +98,12 @@ export class SessionSaver {
       this.pointer = { key: this.deps.key, stepCount: cp.stepCount };
       this.lastSaveMs = this.now() - t0;
     }
-    saveSession(storage, { texts, timeScale, ...(this.pointer ? { stored: this.pointer } : {}) });
+    // The tail from the oldest checkpoint the store may hold: the last one written, or this run's
+    // first if none was yet (later writes in flight are newer; a reload finds one of them).
+    const p = this.pointer;
+    const fromStep = this.completedStep ?? this.firstPutStep ?? Infinity;
+    const stored = p && world.stepCount >= fromStep ? { ...p, tail: runTail(world, fromStep) } : p;
+    saveSession(storage, { texts, timeScale, ...(stored ? { stored } : {}) });
   }
 
   private put(store: RunStore, cp: RunCheckpoint): void {
@@ -101,12 +111,16 @@ export class SessionSaver {
     if (withScenario) {
       this.scenarioId++;
       this.storedScenario = cp.scenario;
+      this.completedStep = null;
+      this.firstPutStep = cp.stepCount;
     }
+    const id = this.scenarioId;
     this.lastPut = cp;
     store.put(this.deps.key, cp, this.scenarioId, withScenario).then(
       () => {
         this.written++;
         this.writtenStepCount = cp.stepCount;
+        if (id === this.scenarioId) this.completedStep = cp.stepCount;
         if (this.cleaned) return;
         this.cleaned = true;
         // Earlier page sessions' runs: no pointer names them any more.

@@ -326,15 +326,30 @@ export function recordedScenario(scenario: Scenario, world: World): Scenario {
     ships: scenario.ships.map((s, i) => ({
       ...s,
       // 12 significant digits: no 35.00000000000001 in users' files; replays agree to ~1e-10°.
-      rudderCommands: world.commandHistory(i).map((c) => ({ atS: tidy(c.atS), deg: tidy(radToDeg(c.rad)) })),
+      rudderCommands: world.commandHistory(i).map(recordedRudderCommand),
       ...(world.engineHistory(i).length
-        ? { engineCommands: world.engineHistory(i).map((c) => ({ atS: tidy(c.atS), order: c.order })) }
+        ? {
+            engineCommands: world
+              .engineHistory(i)
+              .map((c) => ({ atS: recordedTimeS(c.atS), order: c.order })),
+          }
         : {}),
     })),
   };
 }
 
 const tidy = (x: number): number => Number(x.toPrecision(12));
+
+/** A rudder command the world received, in the recorded scenario's (file's) form. */
+export function recordedRudderCommand(c: { readonly atS: number; readonly rad: number }): {
+  atS: number;
+  deg: number;
+} {
+  return { atS: tidy(c.atS), deg: tidy(radToDeg(c.rad)) };
+}
+
+/** An engine order's time in the recorded scenario's form. */
+export const recordedTimeS = (atS: number): number => tidy(atS);
 
 export function scenarioToJson(scenario: Scenario): string {
   return JSON.stringify(scenario, null, 2) + '\n';

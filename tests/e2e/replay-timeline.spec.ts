@@ -108,6 +108,9 @@ test('a recorded run replays on a timeline: a jump to any time matches the CLI',
 
   // Played to the end, it pauses there; Close replay leaves the ship where it is, yours again.
   await replayButton(page, 'Play').click();
+  // The panel shows Pause while it plays (its label follows the run a few times a second): only
+  // then does a Play again mean the end was reached, not a label not yet updated.
+  await expect(replayButton(page, 'Pause')).toBeVisible();
   await page.getByLabel('Replay speed').selectOption('100');
   await expect(replayButton(page, 'Play')).toBeVisible({ timeout: 30_000 });
   const end = await snapshot(page);

@@ -97,7 +97,10 @@ describe('SessionSaver', () => {
       { key: 'page-1', stepCount: 200, withScenario: false },
     ]);
     const s = loadSession(storage)!;
-    expect(s.stored).toEqual({ key: 'page-1', stepCount: 200 });
+    expect(s.stored).toMatchObject({ key: 'page-1', stepCount: 200 });
+    // With the tail a reload replays after the oldest checkpoint the store may hold (runTail.ts):
+    // neither write had finished at that save, so the first one's.
+    expect(s.stored!.tail).toMatchObject({ fromStep: 100, stepCount: 200 });
     expect(s.run).toBeUndefined();
     expect(s.texts).toEqual({ latDeg: '22.2' });
     expect(run.recordedCalls).toBe(0);
@@ -150,7 +153,7 @@ describe('SessionSaver', () => {
     const w = buildWorld(own);
     w.steps(100);
     saver.save({}, 1, runOf(w));
-    expect(loadSession(storage)!.stored).toEqual({ key: 'page-1', stepCount: 100 });
+    expect(loadSession(storage)!.stored).toMatchObject({ key: 'page-1', stepCount: 100 });
     await settle();
     expect(notices).toHaveLength(1);
     expect(notices[0]).toMatch(
