@@ -35,7 +35,14 @@ import { mountFleetList } from './ui/fleetList';
 import { mountTrialPanel } from './ui/trialPanel';
 import { mountTrafficView } from './app/trafficView';
 import { clickedStartOnLand } from './app/startOnLand';
-import { fileShipsInRun, uncheckedLoad, undoTarget, type UncheckedLoad } from './app/lateLandCheck';
+import { uncheckedLoad, type UncheckedLoad } from './app/lateLandCheck';
+import {
+  LAND_UNCHECKED,
+  checkRestoredRun,
+  lateLandAnswer,
+  type KeptRun,
+  type LateLandDeps,
+} from './app/lateLandAnswer';
 import { mountTrafficPanels } from './ui/trafficPanels';
 import { isOwnShip } from './sim/snapshotAccess';
 import type { WorldSnapshot } from './sim/ship';
@@ -177,7 +184,7 @@ let loadFile: (file: File) => void = () => {};
 const toolbar = mountToolbar($('toolbar'), {
   start: () => {
     errorBanner.textContent = '';
-    if (controller.start(form.values())) undo.hide();
+    if (controller.start(form.values())) hideUndo();
   },
   pauseResume: () => controller.togglePause(),
   reset: () => keepForUndo('Reset'),
@@ -234,7 +241,10 @@ const toolbar = mountToolbar($('toolbar'), {
           lastUncheckedLoad = pending;
           void trafficView
             .startsOnLand(s.ships)
-            .then((issues) => landAnswered(s, file.name, loaded, pending, issues));
+            .then((issues) => lateLandAnswer(lateLand, s, file.name, loaded, pending, issues))
+            .catch((e: Error) =>
+              notify(`${file.name}: the late coastline check failed (${e.message}).`, 'error'),
+            );
         }
       } catch (e) {
         const msg = e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message;
@@ -248,52 +258,33 @@ const undo = mountUndoBar(errorBanner);
 
 /** The newest load applied before the coastline index was ready (lateLandCheck.ts), or null. */
 let lastUncheckedLoad: UncheckedLoad<BeforeLoad> | null = null;
-
-/**
- * The coastline's answer for a file loaded before the index was ready (page = CLI): a start on
- * land undoes the load — also when Start was pressed meanwhile: the run started from the file
- * (it has one of the file's ships at the refused start) is stopped, as the CLI would never have
- * run it, and the run the load had replaced is one Undo away again. Back to what was there before.
- */
-async function landAnswered(
-  s: Scenario,
-  fileName: string,
-  loaded: string,
-  pending: UncheckedLoad<BeforeLoad>,
-  issues: string[] | null,
-): Promise<void> {
-  pending.answered = true;
-  if (issues === null) return notify(`${loaded} ${LAND_UNCHECKED}`);
-  if (!issues.length) {
-    // Its traffic, generated before the coastline came, again on water: the CLI's ships.
-    if (s.traffic && loadedScenario === s && controller.state === 'idle') controller.useScenario(s);
-    return;
-  }
-  pending.onLand = true;
-  const why = issues.join('; ');
-  if (loadedScenario !== s)
-    return notify(`${fileName}: ${why} (found once the coastline was ready).`, 'error');
-  const runShips = fileShipsInRun(s.ships, controller.runShips ?? []);
-  const runOnLand = runShips.length > 0 && ((await trafficView.startsOnLand(runShips)) ?? []).length > 0;
-  if (loadedScenario !== s) return; // another file came in meanwhile: that one is what the page shows
-  const target = undoTarget(pending);
-  if (runOnLand) {
-    controller.reset();
-    clearSavedRun(localStorage);
-  }
-  undoLoad(target.before);
-  if (runOnLand) target.earlierRun?.();
-  const stopped = runOnLand
-    ? `the run started from it is stopped and the load is undone${target.earlierRun ? ' (Undo brings back the run it replaced)' : ''}`
-    : 'the load is undone';
-  notify(
-    `${fileName} was not loaded — ${why}. Found once the coastline was ready: ${stopped}. Nothing was changed.`,
-    'error',
-  );
+/** The kept run on offer in the Undo bar, and the run (world) Undo last brought back. */
+let onOffer: KeptRun | null = null;
+let cameBack: { kept: KeptRun; world: unknown } | null = null;
+function hideUndo(): void {
+  onOffer = null;
+  undo.hide();
 }
 
-/** Said when a start could not be checked against the coastline (it did not load, or its worker died). */
-const LAND_UNCHECKED = 'Starts on land were not checked: the coastline is not available.';
+/** The coastline's late answer (lateLandAnswer.ts): what it reads and changes on this page. */
+const lateLand: LateLandDeps<BeforeLoad> = {
+  isLoaded: (s) => loadedScenario === s,
+  runShips: () => controller.runShips,
+  runCameBackFrom: (kept) => cameBack?.kept === kept && cameBack.world === controller.currentWorld,
+  keptRun: () => onOffer,
+  hideUndo,
+  startsOnLand: (ships) => trafficView.startsOnLand(ships),
+  stopRun: () => {
+    controller.reset();
+    clearSavedRun(localStorage);
+  },
+  undoLoad,
+  onWater: (s) => {
+    // Its traffic, generated before the coastline came, again on water: the CLI's ships.
+    if (loadedScenario === s && controller.state === 'idle') controller.useScenario(s);
+  },
+  notify,
+};
 
 /** Puts the form and the loaded file back as they were before a load (a start on land found late). */
 interface BeforeLoad {
@@ -342,24 +333,31 @@ function invalidInputsMessage(): string {
 }
 
 /**
- * Ends the run (Reset, or a file loaded over it) but keeps it one Undo away; returns what shows
- * that Undo again (a load undone later puts it back on offer), or null when there was no run.
+ * Ends the run (Reset, or a file loaded over it) but keeps it one Undo away; returns the kept run
+ * (its ships, and what offers it again: a load undone later puts it back), or null when none.
  */
-function keepForUndo(what: string): (() => void) | null {
+function keepForUndo(what: string): KeptRun | null {
   const rec = controller.recorded();
   const checkpoint = controller.checkpoint() ?? undefined;
   controller.reset();
   clearSavedRun(localStorage);
   if (!rec) return null;
   const tS = (rec.stepCount * rec.scenario.dtS).toFixed(1);
-  const offer = () =>
-    undo.show(`${what}: your run at t = ${tS} s is kept.`, () => {
-      controller.startScenario(rec.scenario, rec.stepCount, true, checkpoint);
-      showRestoredRoute();
-      notify(`Your run is back at t = ${tS} s, paused. Press Resume to go on.`);
-    });
-  offer();
-  return offer;
+  const kept: KeptRun = {
+    ships: rec.scenario.ships,
+    offer: () => {
+      onOffer = kept;
+      undo.show(`${what}: your run at t = ${tS} s is kept.`, () => {
+        onOffer = null;
+        controller.startScenario(rec.scenario, rec.stepCount, true, checkpoint);
+        cameBack = { kept, world: controller.currentWorld };
+        showRestoredRoute();
+        notify(`Your run is back at t = ${tS} s, paused. Press Resume to go on.`);
+      });
+    },
+  };
+  kept.offer();
+  return kept;
 }
 
 fleet.onRemove((i) => controller.queue.remove(i));
@@ -476,6 +474,11 @@ void createMapView($('map'), mapOptions(loadMapSettings())).then((r) => {
       );
     }
   }
+  // A run saved before its file's late coastline check came back unchecked: checked now (lateLandAnswer.ts).
+  if (controller.runShips)
+    void checkRestoredRun(lateLand).catch((e: Error) =>
+      notify(`The restored run's coastline check failed (${e.message}).`, 'error'),
+    );
 });
 
 controls = mountControls($('controls'), controller, localStorage);

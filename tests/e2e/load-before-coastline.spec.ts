@@ -96,13 +96,15 @@ test('a file refused for land, loaded and started before the index is ready: the
   release();
   const banner = page.locator('#error-banner');
   await expect(banner).toContainText(
-    'land.json was not loaded — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
+    'land.json was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
     {
       timeout: 60_000,
     },
   );
-  await expect(banner).toContainText('the run started from it is stopped and the load is undone');
-  await expect(banner).toContainText('Nothing was changed.');
+  await expect(banner).toContainText(
+    'Found once the coastline was ready: the run started from it is stopped; the page is back to before the load (Undo brings back the run it replaced).',
+  );
+  await expect(banner).not.toContainText('Nothing was changed');
   expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
   expect(await shipNames(page)).toBeNull();
   expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
@@ -111,6 +113,33 @@ test('a file refused for land, loaded and started before the index is ready: the
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.locator('#notice')).toContainText('Your run is back at t =');
   expect((await shipNames(page))?.length).toBe(1);
+});
+
+test('a file refused for land, started and Reset before the index is ready: its run is not offered back by Undo', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  await load(page, ON_LAND, 'land.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  await start(page);
+  await expect.poll(() => shipNames(page)).toEqual(['Own', 'Other']);
+  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 1);
+  await page.getByRole('button', { name: 'Reset' }).click();
+  const undoBar = page.locator('.undo-bar');
+  await expect(undoBar).toContainText('Reset: your run at t =');
+  expect(await landState(page)).toBe('loading');
+  release();
+  await expect(page.locator('#error-banner')).toContainText(
+    'land.json was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
+    { timeout: 60_000 },
+  );
+  await expect(page.locator('#error-banner')).toContainText('the page is back to before the load.');
+  // the run of the refused file (a ship on land) is no longer one Undo away
+  await expect(undoBar).toBeHidden();
+  expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
+  expect(await shipNames(page)).toBeNull();
 });
 
 test('two files refused for land, both before the index: the page goes back to before the first', async ({
@@ -129,8 +158,10 @@ test('two files refused for land, both before the index: the page goes back to b
   expect(await landState(page)).toBe('loading');
   release();
   const banner = page.locator('#error-banner');
-  await expect(banner).toContainText('second.json was not loaded — ships[1] ("Other")', { timeout: 60_000 });
-  await expect(banner).toContainText('the load is undone. Nothing was changed.');
+  await expect(banner).toContainText('second.json was refused — ships[1] ("Other")', { timeout: 60_000 });
+  await expect(banner).toContainText(
+    'Found once the coastline was ready: the page is back to before the load.',
+  );
   // not back to first.json (refused too), but to what was there before it
   expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
   await start(page);

@@ -1,10 +1,6 @@
 import { describe, expect, it } from 'vitest';
 
-import { fileShipsInRun, uncheckedLoad, undoTarget } from '../../../src/app/lateLandCheck';
-import type { ScenarioShip } from '../../../src/io/scenario';
-
-const ship = (name: string, latDeg: number, lngDeg: number, headingDeg = 0) =>
-  ({ name, start: { latDeg, lngDeg, headingDeg } }) as ScenarioShip;
+import { uncheckedLoad, undoTarget } from '../../../src/app/lateLandCheck';
 
 describe('a load undone when the coastline index finds a start on land', () => {
   it('goes back to before itself when the load it was applied over was answered on water', () => {
@@ -35,14 +31,5 @@ describe('a load undone when the coastline index finds a start on land', () => {
     b.onLand = true;
     expect(b.over).toBeNull();
     expect(undoTarget(b).before).toBe('before B');
-  });
-});
-
-describe("the run's ships that are the file's", () => {
-  it('are those with the same name and start; the others (form edits, other runs) are not', () => {
-    const file = [ship('Own', 22.2, 91.8), ship('Other', 22.2, 91.82)];
-    const run = [ship('Own', 22.2, 91.8), ship('Other', 22.2, 91.82), ship('Added', 22.2, 91.82)];
-    expect(fileShipsInRun(file, run).map((s) => s.name)).toEqual(['Own', 'Other']);
-    expect(fileShipsInRun(file, [ship('Other', 22.19, 91.82), ship('Own', 22.2, 91.8, 10)])).toEqual([]);
   });
 });
