@@ -142,6 +142,29 @@ test('a file refused for land, started and Reset before the index is ready: its 
   expect(await shipNames(page)).toBeNull();
 });
 
+test('a file refused for land, started and the page reloaded before the index is ready: the restored run is checked and stopped', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  await load(page, ON_LAND, 'land.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  await start(page);
+  // the page saves the run every 2 s: wait for a saved run with the file's two ships
+  await page.waitForFunction(() => (localStorage.getItem('mts.session.v1') ?? '').includes('"Other"'));
+  await page.reload(); // the coastline is still held: the restored run comes back unchecked
+  await expect(page.locator('#notice')).toContainText('Restored your run at t =');
+  expect(await shipNames(page)).toEqual(['Own', 'Other']);
+  expect(await landState(page)).toBe('loading');
+  release();
+  await expect(page.locator('#error-banner')).toContainText(
+    'Your restored run was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
+    { timeout: 60_000 },
+  );
+  expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
+});
+
 test('two files refused for land, both before the index: the page goes back to before the first', async ({
   page,
 }) => {
