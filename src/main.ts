@@ -111,7 +111,8 @@ $('readouts').after(autopilotBox);
 const environmentBox = document.createElement('div');
 $('readouts').after(environmentBox);
 const environmentPage = mountEnvironmentPage(environmentBox, controller);
-// An environment applied with no run going is kept across a reload too (a run's comes back with it).
+// Every change of the environment (the panel's, a loaded file's, an undo's) is stored and set again after
+// a reload; a restored run then sets its own over it, as at Start (environmentSettings.ts).
 keepEnvironmentAcrossReload(controller.environment, localStorage);
 environmentPage.formChanged(form.model());
 const autopilot = mountAutopilotPanel(autopilotBox, {

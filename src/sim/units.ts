@@ -19,6 +19,10 @@ export const metresToNm = (m: number): number => m / METRES_PER_NAUTICAL_MILE;
 export const degPerSToDegPerMin = (rotDegPerS: number): number => rotDegPerS * SECONDS_PER_MINUTE;
 /** Propeller (or any) revolutions per second → revolutions per minute (rpm). */
 export const revPerSToRpm = (revPerS: number): number => revPerS * SECONDS_PER_MINUTE;
+/** A time in seconds → minutes (TCPA, a glyph's look-ahead as shown). */
+export const sToMin = (s: number): number => s / SECONDS_PER_MINUTE;
+/** Speed in knots → km/h (NMEA VTG's second speed field): 1 kn = 1.852 km/h exactly. */
+export const knToKmh = (speedKn: number): number => speedKn * (METRES_PER_NAUTICAL_MILE / 1000);
 
 /** Wraps an angle in degrees to [0, 360). */
 export function wrapDeg360(deg: number): number {

@@ -7,9 +7,7 @@ import type { ShipSnapshot } from '../../sim/ship';
 import { frameSentence } from './checksum';
 import { cogDegOf, sogKnOf } from './overGround';
 import { nmeaDate, nmeaTime } from './utcTime';
-import { degPerSToDegPerMin } from '../../sim/units';
-
-const KMH_PER_KN = 1.852;
+import { degPerSToDegPerMin, knToKmh } from '../../sim/units';
 
 /** `ddmm.mmmmm,N` / `dddmm.mmmmm,E`: degrees and minutes with 5 decimals (≈ 2 cm), rounded once. */
 function angleField(deg: number, degDigits: 2 | 3, pos: string, neg: string): string {
@@ -48,7 +46,7 @@ export function gga(s: ShipSnapshot, utcMs: number): string {
 export function vtg(s: ShipSnapshot): string {
   return frameSentence(
     `GPVTG,${bearing1(cogDegOf(s))},T,,M,${sogKnOf(s).toFixed(2)},N,` +
-      `${(sogKnOf(s) * KMH_PER_KN).toFixed(2)},K,A`,
+      `${knToKmh(sogKnOf(s)).toFixed(2)},K,A`,
   );
 }
 

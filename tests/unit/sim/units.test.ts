@@ -3,10 +3,12 @@ import fc from 'fast-check';
 import {
   degPerSToDegPerMin,
   degToRad,
+  knToKmh,
   knToMps,
   mpsToKn,
   radToDeg,
   revPerSToRpm,
+  sToMin,
   wrapDeg180,
   wrapDeg360,
   wrapRad2Pi,
@@ -31,6 +33,17 @@ describe('units', () => {
     // the same figure as before the converter, to the bit (goldens and NMEA stay byte-identical)
     fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(degPerSToDegPerMin(x), x * 60)));
     fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(revPerSToRpm(x), x * 60)));
+  });
+
+  it('gives seconds in minutes and knots in km/h, to the bit as the call sites had them', () => {
+    // a TCPA of 90 s is 1.5 min; 6 min is 360 s
+    expect(sToMin(90)).toBe(1.5);
+    expect(sToMin(360)).toBe(6);
+    // 10 kn is 18.52 km/h (1 NM = 1852 m)
+    expect(knToKmh(10)).toBe(18.52);
+    expect(knToKmh(1)).toBe(1.852);
+    fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(sToMin(x), x / 60)));
+    fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(knToKmh(x), x * 1.852)));
   });
 
   it('wraps degrees into [0,360) and (−180,180]', () => {
