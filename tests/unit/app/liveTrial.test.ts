@@ -22,6 +22,7 @@ import { imoSummary, resultRows, turningRows, zigzagRows } from '../../../src/ui
 import { trialAnnotations } from '../../../src/app/trialMap';
 import { sphericalGeodesy } from '../../../src/geo/spherical';
 import { World } from '../../../src/sim/world';
+import { IDX_U } from '../../../src/sim/mmg';
 
 const defaults = Object.fromEntries(FIELD_DEFS.map((d) => [d.id, d.defaultValue])) as unknown as FieldValues;
 const mmgForm: FieldValues = { ...defaults, model: { type: 'mmg', preset: 'KVLCC2' } };
@@ -267,6 +268,37 @@ describe('map view for a finished trial', () => {
 });
 
 describe('stopping trial on the page', () => {
+  it('stops on the headway of the running ship with its drift (U·cos β = u), not its speed through the water', () => {
+    const s = scenario([shipFromForm(mmgForm, [])]);
+    const world = buildWorld(s);
+    // a hard turn first: the trial starts with the ship drifting well off its heading
+    world.setRudderCommand(0, (35 * Math.PI) / 180);
+    world.steps(Math.round(120 / world.dtS));
+    const plan = planFor(world.spec(0), { kind: 'stopping' });
+    const seen: { headway: number; u: number; speed: number }[] = [];
+    const recording = {
+      ...plan,
+      stop: (tS: number, dPsi: number, headway: number) => {
+        seen.push({ headway, u: world.state(0)[IDX_U], speed: world.speedThroughWaterMps(0) });
+        return plan.stop(tS, dPsi, headway);
+      },
+    };
+    const track = emptyTrack();
+    const trial = new LiveTrial(
+      world,
+      { kind: 'stopping' },
+      recording,
+      () => {},
+      track,
+      undefined,
+      (o) => world.setEngineOrder(0, o),
+    );
+    for (let k = 0; k < 200 && !trial.observe(); k++) world.step();
+    expect(seen.length).toBeGreaterThan(100);
+    expect(seen[0].speed - seen[0].headway).toBeGreaterThan(0.01);
+    for (const x of seen) expect(x.headway).toBeCloseTo(x.u, 9);
+  });
+
   it('driven live (Full Astern through the engine path) it gives the CLI runner’s metrics exactly; rows and markers', async () => {
     const { runStoppingTrial } = await import('../../../src/sim/trials/index');
     const { stoppingRows } = await import('../../../src/ui/trialResults');
