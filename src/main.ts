@@ -34,6 +34,7 @@ import { chartCsv } from './io/export/chartCsv';
 import { mountFleetList } from './ui/fleetList';
 import { mountTrialPanel } from './ui/trialPanel';
 import { mountTrafficView } from './app/trafficView';
+import { RUN_TRAFFIC_UNCHECKED, trafficWithLand } from './app/trafficWithLand';
 import { clickedStartOnLand } from './app/startOnLand';
 import { uncheckedLoad, type UncheckedLoad } from './app/lateLandCheck';
 import {
@@ -49,7 +50,7 @@ import type { WorldSnapshot } from './sim/ship';
 import { mountAutopilotPanel } from './ui/autopilotPanel';
 import { createReplay, replaySource } from './app/replay';
 import { mountReplayTimeline } from './ui/replayTimeline';
-import type { Scenario } from './io/scenario';
+import type { Scenario, ScenarioShip } from './io/scenario';
 import type { MapAnnotation } from './map/mapView';
 import { mountEnvironmentPage } from './ui/environmentPage';
 import { keepEnvironmentAcrossReload } from './app/environmentSettings';
@@ -232,6 +233,7 @@ const toolbar = mountToolbar($('toolbar'), {
         const earlierRun = controller.state !== 'idle' ? keepForUndo('Load scenario') : null;
         controller.useScenario(s);
         loadedScenario = s;
+        loadedQueue = controller.queue.list;
         // The file's command at t = 0, through the command path (the field shows it back).
         controller.setRudderCommandDeg(initialCommandDeg(s.ships[0]), 'form');
         const later = s.ships[0].rudderCommands.filter((c) => c.atS > 0).length;
@@ -257,6 +259,8 @@ const toolbar = mountToolbar($('toolbar'), {
 
 const undo = mountUndoBar(errorBanner);
 
+/** The queue the last load put there (its traffic is generated again with the coastline only while it is). */
+let loadedQueue: readonly ScenarioShip[] | null = null;
 /** The newest load applied before the coastline index was ready (lateLandCheck.ts), or null. */
 let lastUncheckedLoad: UncheckedLoad<BeforeLoad> | null = null;
 /** The kept run on offer in the Undo bar, and the run (world) Undo last brought back. */
@@ -281,8 +285,10 @@ const lateLand: LateLandDeps<BeforeLoad> = {
   },
   undoLoad,
   onWater: (s) => {
-    // Its traffic, generated before the coastline came, again on water: the CLI's ships.
-    if (loadedScenario === s && controller.state === 'idle') controller.useScenario(s);
+    // Its traffic, generated before the coastline came, again on water (trafficWithLand.ts).
+    if (loadedScenario !== s || !s.traffic || !controller.land || !loadedQueue) return;
+    const again = trafficWithLand(controller.queue, loadedQueue, s, controller.land, controller.runShips);
+    if (again.kind === 'running') notify(RUN_TRAFFIC_UNCHECKED, 'error');
   },
   notify,
 };

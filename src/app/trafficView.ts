@@ -17,6 +17,7 @@ import { validateScenario, ScenarioError, type Scenario, type ScenarioShip } fro
 import { scenarioShips } from '../io/trafficScenario';
 import { DEFAULT_ENCOUNTERS, type TrafficEvent } from '../sim/traffic/encounters';
 import { EncounterClient } from './encounterClient';
+import { RUN_TRAFFIC_UNCHECKED, trafficWithLand, type TrafficAgain } from './trafficWithLand';
 import type { MapView } from '../map/mapView';
 import { boundsOfPoints, withMinSpan } from '../map/traffic/bounds';
 import { ShipColumns, readShipColumns } from '../map/traffic/shipColumns';
@@ -210,29 +211,31 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
 
   /**
    * The coastline index arrived: traffic generated without it is generated again with it (same
-   * seed, now the CLI's ships, none on land), as a loaded file's traffic is — while the queue is
-   * still that traffic and no run has started from it (a run keeps its ships).
+   * seed, now the CLI's ships, none on land), as a loaded file's traffic is (trafficWithLand.ts:
+   * while idle and the queue is still that traffic; a run with it is told it was not checked).
+   * The map is not fitted again: same area, and the user may have moved the view meanwhile.
    */
   function regenerateWithLand(): void {
     const g = generatedWithoutLand;
     generatedWithoutLand = null;
-    if (!g || !encounters.land || controller.state !== 'idle' || controller.queue.list !== g.queue) return;
-    let ships: ScenarioShip[];
+    if (!g || !encounters.land) return;
+    let again: TrafficAgain;
     try {
-      ships = scenarioShips(g.s, encounters.land);
+      again = trafficWithLand(controller.queue, g.queue, g.s, encounters.land, controller.runShips);
     } catch (e) {
       return deps.notify(
         `Traffic was not generated again with the coastline — ${(e as Error).message}.`,
         'error',
       );
     }
-    controller.queue.replace(ships.slice(1));
+    if (again.kind === 'running') return deps.notify(RUN_TRAFFIC_UNCHECKED, 'error');
+    if (again.kind === 'kept') return;
     lastQueue = controller.queue.list;
     deps.queueChanged();
     deps.notify(
-      `Generated ${ships.length - 1} ships (seed ${g.s.traffic?.seed}) again, now with the coastline: the CLI's ships, none on land. Press Start.`,
+      `Generated ${again.ships.length - 1} ships (seed ${g.s.traffic?.seed}) again, now with the coastline: the CLI's ships, none on land. Press Start.`,
     );
-    scenarioLoaded(g.s);
+    scenarioLoaded(g.s, false);
   }
 
   /** Snapshot-shaped preview of the queued ships at their starts (before Start). */
@@ -271,13 +274,17 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     if (b) deps.map().fitBounds(withMinSpan(b, MIN_FIT_SPAN_M));
   }
 
-  function scenarioLoaded(s: Scenario): void {
+  function scenarioLoaded(s: Scenario, fit = true): void {
     selection = [];
     events.length = 0;
     alarms.clear();
     previewKey = '';
-    const ships = scenarioShips(s, encounters.land).map((x, i) => shipAtStart(i, x));
-    fitTo({ tS: 0, stepCount: 0, ships });
+    if (fit)
+      fitTo({
+        tS: 0,
+        stepCount: 0,
+        ships: scenarioShips(s, encounters.land).map((x, i) => shipAtStart(i, x)),
+      });
     restyle();
   }
 

@@ -247,3 +247,27 @@ test('traffic generated before the index is ready is generated again on water wh
   expect(after.ships).toHaveLength(201);
   expect(cli(after)).toEqual({ code: 0, stderr: '' });
 });
+
+test('traffic generated before the index is ready and already running keeps its ships, and the run is told they were not checked for land', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  await page.locator('summary', { hasText: 'Generate traffic' }).click();
+  const gen = page.locator('.generate-form');
+  await gen.getByLabel('Seed').fill('1');
+  await gen.getByLabel('Ships').fill('200');
+  await gen.getByRole('button', { name: 'Generate traffic' }).click();
+  await expect(page.locator('#notice')).toContainText('Generated 200 ships (seed 1). Press Start.');
+  await start(page);
+  await expect.poll(async () => (await shipNames(page))?.length).toBe(201);
+  const names = await shipNames(page);
+  release();
+  await expect(page.locator('#error-banner')).toContainText(
+    "The run's traffic was generated before the coastline was ready and was not checked for land: Reset and Generate again",
+    { timeout: 60_000 },
+  );
+  expect(await page.evaluate(() => window.__mts.state())).toBe('running');
+  expect(await shipNames(page)).toEqual(names);
+});
