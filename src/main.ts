@@ -3,8 +3,7 @@
  * wires inputs to the controller as commands, and starts the frame loop.
  */
 import './ui/layout.css';
-import { Controller, INVALID_INPUTS_MESSAGE, type LoadedState, type RunState } from './app/controller';
-import { DEFAULT_DT_S } from './app/defaults';
+import { Controller, INVALID_INPUTS_MESSAGE, type RunState } from './app/controller';
 import { clearSavedRun, loadSession, saveSession } from './app/session';
 import { SessionCheckpoints, pilotRouteDeg, restoreRun, type RestoreInfo } from './app/runRestore';
 
@@ -34,23 +33,17 @@ import { chartCsv } from './io/export/chartCsv';
 import { mountFleetList } from './ui/fleetList';
 import { mountTrialPanel } from './ui/trialPanel';
 import { mountTrafficView } from './app/trafficView';
-import { RUN_TRAFFIC_UNCHECKED, trafficWithLand } from './app/trafficWithLand';
 import { clickedStartOnLand } from './app/startOnLand';
-import { uncheckedLoad, type UncheckedLoad } from './app/lateLandCheck';
-import {
-  LAND_UNCHECKED,
-  checkRestoredRun,
-  lateLandAnswer,
-  type KeptRun,
-  type LateLandDeps,
-} from './app/lateLandAnswer';
+import type { KeptRun } from './app/lateLandCheck';
+import { LateLand } from './app/lateLandPage';
+import { LAND_UNCHECKED } from './app/lateLandAnswer';
 import { mountTrafficPanels } from './ui/trafficPanels';
 import { isOwnShip } from './sim/snapshotAccess';
 import type { WorldSnapshot } from './sim/ship';
 import { mountAutopilotPanel } from './ui/autopilotPanel';
 import { createReplay, replaySource } from './app/replay';
 import { mountReplayTimeline } from './ui/replayTimeline';
-import type { Scenario, ScenarioShip } from './io/scenario';
+import type { Scenario } from './io/scenario';
 import type { MapAnnotation } from './map/mapView';
 import { mountEnvironmentPage } from './ui/environmentPage';
 import { keepEnvironmentAcrossReload } from './app/environmentSettings';
@@ -186,7 +179,7 @@ let loadFile: (file: File) => void = () => {};
 const toolbar = mountToolbar($('toolbar'), {
   start: () => {
     errorBanner.textContent = '';
-    if (controller.start(form.values())) hideUndo();
+    if (controller.start(form.values())) lateLand.hideUndo();
   },
   pauseResume: () => controller.togglePause(),
   reset: () => keepForUndo('Reset'),
@@ -227,28 +220,18 @@ const toolbar = mountToolbar($('toolbar'), {
         const landLater = trafficView.encounterStats().land === 'loading';
         const onLand = landLater ? [] : await trafficView.startsOnLand(s.ships);
         if (onLand?.length) throw new ScenarioError(onLand);
-        const before = { texts: form.texts(), scenario: loadedScenario, state: controller.beforeLoad() };
+        const before = lateLand.beforeLoad();
         // showInForm refuses (throws) before it changes anything: then nothing was changed indeed.
         showInForm(form, s);
         const earlierRun = controller.state !== 'idle' ? keepForUndo('Load scenario') : null;
         controller.useScenario(s);
         loadedScenario = s;
-        loadedQueue = controller.queue.list;
         // The file's command at t = 0, through the command path (the field shows it back).
         controller.setRudderCommandDeg(initialCommandDeg(s.ships[0]), 'form');
         const later = s.ships[0].rudderCommands.filter((c) => c.atS > 0).length;
         const loaded = `Loaded "${s.name ?? file.name}": ${s.ships.length} ship(s)${later ? `, ship 1's ${later} later rudder command(s) replay` : ''}. Press Start.`;
         notify(onLand === null ? `${loaded} ${LAND_UNCHECKED}` : loaded);
-        if (landLater) {
-          const pending = uncheckedLoad(before, earlierRun, lastUncheckedLoad);
-          lastUncheckedLoad = pending;
-          void trafficView
-            .startsOnLand(s.ships)
-            .then((issues) => lateLandAnswer(lateLand, s, file.name, loaded, pending, issues))
-            .catch((e: Error) =>
-              notify(`${file.name}: the late coastline check failed (${e.message}).`, 'error'),
-            );
-        }
+        lateLand.loadApplied(s, file.name, loaded, before, earlierRun, landLater);
       } catch (e) {
         const msg = e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message;
         notify(`${file.name} was not loaded — ${msg}. Nothing was changed.`, 'error');
@@ -259,56 +242,22 @@ const toolbar = mountToolbar($('toolbar'), {
 
 const undo = mountUndoBar(errorBanner);
 
-/** The queue the last load put there (its traffic is generated again with the coastline only while it is). */
-let loadedQueue: readonly ScenarioShip[] | null = null;
-/** The newest load applied before the coastline index was ready (lateLandCheck.ts), or null. */
-let lastUncheckedLoad: UncheckedLoad<BeforeLoad> | null = null;
-/** The kept run on offer in the Undo bar, and the run (world) Undo last brought back. */
-let onOffer: KeptRun | null = null;
-let cameBack: { kept: KeptRun; world: unknown } | null = null;
-function hideUndo(): void {
-  onOffer = null;
-  undo.hide();
-}
-
-/** The coastline's late answer (lateLandAnswer.ts): what it reads and changes on this page. */
-const lateLand: LateLandDeps<BeforeLoad> = {
-  isLoaded: (s) => loadedScenario === s,
-  runShips: () => controller.runShips,
-  runCameBackFrom: (kept) => cameBack?.kept === kept && cameBack.world === controller.currentWorld,
-  keptRun: () => onOffer,
-  hideUndo,
+/** The late coastline check's page side (lateLandPage.ts): undoing a load, the kept runs on offer. */
+const lateLand = new LateLand({
+  controller,
+  form,
+  storage: localStorage,
+  loaded: () => loadedScenario,
+  setLoaded: (s) => (loadedScenario = s),
   startsOnLand: (ships) => trafficView.startsOnLand(ships),
-  stopRun: () => {
-    controller.reset();
-    clearSavedRun(localStorage);
-  },
-  undoLoad,
-  onWater: (s) => {
-    // Its traffic, generated before the coastline came, again on water (trafficWithLand.ts).
-    if (loadedScenario !== s || !s.traffic || !controller.land || !loadedQueue) return;
-    const again = trafficWithLand(controller.queue, loadedQueue, s, controller.land, controller.runShips);
-    if (again.kind === 'running') notify(RUN_TRAFFIC_UNCHECKED, 'error');
+  hideUndoBar: () => undo.hide(),
+  formRestored: () => {
+    toolbar.setState(controller.state, form.isValid(), form.problem());
+    environmentPage.formChanged(form.model());
+    showStartMarker();
   },
   notify,
-};
-
-/** Puts the form and the loaded file back as they were before a load (a start on land found late). */
-interface BeforeLoad {
-  texts: Record<string, string>;
-  scenario: Scenario | null;
-  state: LoadedState;
-}
-function undoLoad(before: BeforeLoad): void {
-  form.setStepS(before.scenario?.dtS ?? DEFAULT_DT_S);
-  form.restoreTexts(before.texts);
-  controller.restoreLoaded(before.state);
-  loadedScenario = before.scenario;
-  controller.setRudderCommandDeg(form.value('rudderCommandDeg') ?? 0, 'form');
-  toolbar.setState(controller.state, form.isValid(), form.problem());
-  environmentPage.formChanged(form.model());
-  showStartMarker();
-}
+});
 
 // Share links (issue 12.5): "Copy link" packs what Save scenario writes; opening one loads it
 // through the file loader once the map (and any restored run) is up.
@@ -353,11 +302,10 @@ function keepForUndo(what: string): KeptRun | null {
   const kept: KeptRun = {
     ships: rec.scenario.ships,
     offer: () => {
-      onOffer = kept;
+      lateLand.offered(kept);
       undo.show(`${what}: your run at t = ${tS} s is kept.`, () => {
-        onOffer = null;
         controller.startScenario(rec.scenario, rec.stepCount, true, checkpoint);
-        cameBack = { kept, world: controller.currentWorld };
+        lateLand.broughtBack(kept);
         showRestoredRoute();
         notify(`Your run is back at t = ${tS} s, paused. Press Resume to go on.`);
       });
@@ -481,11 +429,8 @@ void createMapView($('map'), mapOptions(loadMapSettings())).then((r) => {
       );
     }
   }
-  // A run saved before its file's late coastline check came back unchecked: checked now (lateLandAnswer.ts).
-  if (controller.runShips)
-    void checkRestoredRun(lateLand).catch((e: Error) =>
-      notify(`The restored run's coastline check failed (${e.message}).`, 'error'),
-    );
+  // A run saved before its file's late coastline check came back unchecked: checked now.
+  lateLand.checkRestored();
 });
 
 controls = mountControls($('controls'), controller, localStorage);
