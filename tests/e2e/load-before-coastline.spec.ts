@@ -151,8 +151,13 @@ test('a file refused for land, started and the page reloaded before the index is
   await load(page, ON_LAND, 'land.json');
   await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
   await start(page);
-  // the page saves the run every 2 s: wait for a saved run with the file's two ships
-  await page.waitForFunction(() => (localStorage.getItem('mts.session.v1') ?? '').includes('"Other"'));
+  // the page saves the run every 2 s (IndexedDB, or localStorage): wait for one saved after Start
+  await page.waitForFunction(() => {
+    const s = window.__mts.sessionSave();
+    return (
+      (s.writtenStepCount ?? 0) > 0 || (localStorage.getItem('mts.session.v1') ?? '').includes('"Other"')
+    );
+  });
   await page.reload(); // the coastline is still held: the restored run comes back unchecked
   await expect(page.locator('#notice')).toContainText('Restored your run at t =');
   expect(await shipNames(page)).toEqual(['Own', 'Other']);
