@@ -3,8 +3,7 @@
  * wires inputs to the controller as commands, and starts the frame loop.
  */
 import './ui/layout.css';
-import { Controller, INVALID_INPUTS_MESSAGE, type LoadedState, type RunState } from './app/controller';
-import { DEFAULT_DT_S } from './app/defaults';
+import { Controller, INVALID_INPUTS_MESSAGE, type RunState } from './app/controller';
 import { clearSavedRun, loadSession } from './app/session';
 import { pilotRouteDeg, restoreRun, type RestoreInfo } from './app/runRestore';
 import { runToRestore } from './app/runTail';
@@ -38,7 +37,9 @@ import { mountFleetList } from './ui/fleetList';
 import { mountTrialPanel } from './ui/trialPanel';
 import { mountTrafficView } from './app/trafficView';
 import { clickedStartOnLand } from './app/startOnLand';
-import { fileShipsInRun, uncheckedLoad, undoTarget, type UncheckedLoad } from './app/lateLandCheck';
+import type { KeptRun } from './app/lateLandCheck';
+import { LateLand } from './app/lateLandPage';
+import { LAND_UNCHECKED } from './app/lateLandAnswer';
 import { mountTrafficPanels } from './ui/trafficPanels';
 import { isOwnShip } from './sim/snapshotAccess';
 import type { WorldSnapshot } from './sim/ship';
@@ -107,7 +108,8 @@ $('readouts').after(autopilotBox);
 const environmentBox = document.createElement('div');
 $('readouts').after(environmentBox);
 const environmentPage = mountEnvironmentPage(environmentBox, controller);
-// An environment applied with no run going is kept across a reload too (a run's comes back with it).
+// Every change of the environment (the panel's, a loaded file's, an undo's) is stored and set again after
+// a reload; a restored run then sets its own over it, as at Start (environmentSettings.ts).
 keepEnvironmentAcrossReload(controller.environment, localStorage);
 environmentPage.formChanged(form.model());
 const autopilot = mountAutopilotPanel(autopilotBox, {
@@ -180,7 +182,7 @@ let loadFile: (file: File) => void = () => {};
 const toolbar = mountToolbar($('toolbar'), {
   start: () => {
     errorBanner.textContent = '';
-    if (controller.start(form.values())) undo.hide();
+    if (controller.start(form.values())) lateLand.hideUndo();
   },
   pauseResume: () => controller.togglePause(),
   reset: () => keepForUndo('Reset'),
@@ -221,7 +223,7 @@ const toolbar = mountToolbar($('toolbar'), {
         const landLater = trafficView.encounterStats().land === 'loading';
         const onLand = landLater ? [] : await trafficView.startsOnLand(s.ships);
         if (onLand?.length) throw new ScenarioError(onLand);
-        const before = { texts: form.texts(), scenario: loadedScenario, state: controller.beforeLoad() };
+        const before = lateLand.beforeLoad();
         // showInForm refuses (throws) before it changes anything: then nothing was changed indeed.
         showInForm(form, s);
         const earlierRun = controller.state !== 'idle' ? keepForUndo('Load scenario') : null;
@@ -232,13 +234,7 @@ const toolbar = mountToolbar($('toolbar'), {
         const later = s.ships[0].rudderCommands.filter((c) => c.atS > 0).length;
         const loaded = `Loaded "${s.name ?? file.name}": ${s.ships.length} ship(s)${later ? `, ship 1's ${later} later rudder command(s) replay` : ''}. Press Start.`;
         notify(onLand === null ? `${loaded} ${LAND_UNCHECKED}` : loaded);
-        if (landLater) {
-          const pending = uncheckedLoad(before, earlierRun, lastUncheckedLoad);
-          lastUncheckedLoad = pending;
-          void trafficView
-            .startsOnLand(s.ships)
-            .then((issues) => landAnswered(s, file.name, loaded, pending, issues));
-        }
+        lateLand.loadApplied(s, file.name, loaded, before, earlierRun, landLater);
       } catch (e) {
         const msg = e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message;
         notify(`${file.name} was not loaded — ${msg}. Nothing was changed.`, 'error');
@@ -249,71 +245,22 @@ const toolbar = mountToolbar($('toolbar'), {
 
 const undo = mountUndoBar(errorBanner);
 
-/** The newest load applied before the coastline index was ready (lateLandCheck.ts), or null. */
-let lastUncheckedLoad: UncheckedLoad<BeforeLoad> | null = null;
-
-/**
- * The coastline's answer for a file loaded before the index was ready (page = CLI): a start on
- * land undoes the load — also when Start was pressed meanwhile: the run started from the file
- * (it has one of the file's ships at the refused start) is stopped, as the CLI would never have
- * run it, and the run the load had replaced is one Undo away again. Back to what was there before.
- */
-async function landAnswered(
-  s: Scenario,
-  fileName: string,
-  loaded: string,
-  pending: UncheckedLoad<BeforeLoad>,
-  issues: string[] | null,
-): Promise<void> {
-  pending.answered = true;
-  if (issues === null) return notify(`${loaded} ${LAND_UNCHECKED}`);
-  if (!issues.length) {
-    // Its traffic, generated before the coastline came, again on water: the CLI's ships.
-    if (s.traffic && loadedScenario === s && controller.state === 'idle') controller.useScenario(s);
-    return;
-  }
-  pending.onLand = true;
-  const why = issues.join('; ');
-  if (loadedScenario !== s)
-    return notify(`${fileName}: ${why} (found once the coastline was ready).`, 'error');
-  const runShips = fileShipsInRun(s.ships, controller.runShips ?? []);
-  const runOnLand = runShips.length > 0 && ((await trafficView.startsOnLand(runShips)) ?? []).length > 0;
-  if (loadedScenario !== s) return; // another file came in meanwhile: that one is what the page shows
-  const target = undoTarget(pending);
-  if (runOnLand) {
-    controller.reset();
-    clearSavedRun(localStorage);
-  }
-  undoLoad(target.before);
-  if (runOnLand) target.earlierRun?.();
-  const stopped = runOnLand
-    ? `the run started from it is stopped and the load is undone${target.earlierRun ? ' (Undo brings back the run it replaced)' : ''}`
-    : 'the load is undone';
-  notify(
-    `${fileName} was not loaded — ${why}. Found once the coastline was ready: ${stopped}. Nothing was changed.`,
-    'error',
-  );
-}
-
-/** Said when a start could not be checked against the coastline (it did not load, or its worker died). */
-const LAND_UNCHECKED = 'Starts on land were not checked: the coastline is not available.';
-
-/** Puts the form and the loaded file back as they were before a load (a start on land found late). */
-interface BeforeLoad {
-  texts: Record<string, string>;
-  scenario: Scenario | null;
-  state: LoadedState;
-}
-function undoLoad(before: BeforeLoad): void {
-  form.setStepS(before.scenario?.dtS ?? DEFAULT_DT_S);
-  form.restoreTexts(before.texts);
-  controller.restoreLoaded(before.state);
-  loadedScenario = before.scenario;
-  controller.setRudderCommandDeg(form.value('rudderCommandDeg') ?? 0, 'form');
-  toolbar.setState(controller.state, form.isValid(), form.problem());
-  environmentPage.formChanged(form.model());
-  showStartMarker();
-}
+/** The late coastline check's page side (lateLandPage.ts): undoing a load, the kept runs on offer. */
+const lateLand = new LateLand({
+  controller,
+  form,
+  storage: localStorage,
+  loaded: () => loadedScenario,
+  setLoaded: (s) => (loadedScenario = s),
+  startsOnLand: (ships) => trafficView.startsOnLand(ships),
+  hideUndoBar: () => undo.hide(),
+  formRestored: () => {
+    toolbar.setState(controller.state, form.isValid(), form.problem());
+    environmentPage.formChanged(form.model());
+    showStartMarker();
+  },
+  notify,
+});
 
 // Share links (issue 12.5): "Copy link" packs what Save scenario writes; opening one loads it
 // through the file loader once the map (and any restored run) is up.
@@ -345,24 +292,30 @@ function invalidInputsMessage(): string {
 }
 
 /**
- * Ends the run (Reset, or a file loaded over it) but keeps it one Undo away; returns what shows
- * that Undo again (a load undone later puts it back on offer), or null when there was no run.
+ * Ends the run (Reset, or a file loaded over it) but keeps it one Undo away; returns the kept run
+ * (its ships, and what offers it again: a load undone later puts it back), or null when none.
  */
-function keepForUndo(what: string): (() => void) | null {
+function keepForUndo(what: string): KeptRun | null {
   const rec = controller.recorded();
   const checkpoint = controller.checkpoint() ?? undefined;
   controller.reset();
   clearSavedRun(localStorage);
   if (!rec) return null;
   const tS = (rec.stepCount * rec.scenario.dtS).toFixed(1);
-  const offer = () =>
-    undo.show(`${what}: your run at t = ${tS} s is kept.`, () => {
-      controller.startScenario(rec.scenario, rec.stepCount, true, checkpoint);
-      showRestoredRoute();
-      notify(`Your run is back at t = ${tS} s, paused. Press Resume to go on.`);
-    });
-  offer();
-  return offer;
+  const kept: KeptRun = {
+    ships: rec.scenario.ships,
+    offer: () => {
+      lateLand.offered(kept);
+      undo.show(`${what}: your run at t = ${tS} s is kept.`, () => {
+        controller.startScenario(rec.scenario, rec.stepCount, true, checkpoint);
+        lateLand.broughtBack(kept);
+        showRestoredRoute();
+        notify(`Your run is back at t = ${tS} s, paused. Press Resume to go on.`);
+      });
+    },
+  };
+  kept.offer();
+  return kept;
 }
 
 fleet.onRemove((i) => controller.queue.remove(i));
@@ -506,7 +459,9 @@ void createMapView($('map'), mapOptions(loadMapSettings()))
       );
     }
   })
-  .finally(() => (restoring = false));
+  .finally(() => (restoring = false))
+  // A run saved before its file's late coastline check came back unchecked: checked now.
+  .then(() => lateLand.checkRestored());
 
 controls = mountControls($('controls'), controller, localStorage);
 const trials = mountTrialPanel($('trials'), {

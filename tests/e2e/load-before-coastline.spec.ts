@@ -96,13 +96,15 @@ test('a file refused for land, loaded and started before the index is ready: the
   release();
   const banner = page.locator('#error-banner');
   await expect(banner).toContainText(
-    'land.json was not loaded — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
+    'land.json was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
     {
       timeout: 60_000,
     },
   );
-  await expect(banner).toContainText('the run started from it is stopped and the load is undone');
-  await expect(banner).toContainText('Nothing was changed.');
+  await expect(banner).toContainText(
+    'Found once the coastline was ready: the run started from it is stopped; the page is back to before the load (Undo brings back the run it replaced).',
+  );
+  await expect(banner).not.toContainText('Nothing was changed');
   expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
   expect(await shipNames(page)).toBeNull();
   expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
@@ -111,6 +113,61 @@ test('a file refused for land, loaded and started before the index is ready: the
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.locator('#notice')).toContainText('Your run is back at t =');
   expect((await shipNames(page))?.length).toBe(1);
+});
+
+test('a file refused for land, started and Reset before the index is ready: its run is not offered back by Undo', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  await load(page, ON_LAND, 'land.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  await start(page);
+  await expect.poll(() => shipNames(page)).toEqual(['Own', 'Other']);
+  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 1);
+  await page.getByRole('button', { name: 'Reset' }).click();
+  const undoBar = page.locator('.undo-bar');
+  await expect(undoBar).toContainText('Reset: your run at t =');
+  expect(await landState(page)).toBe('loading');
+  release();
+  await expect(page.locator('#error-banner')).toContainText(
+    'land.json was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
+    { timeout: 60_000 },
+  );
+  await expect(page.locator('#error-banner')).toContainText('the page is back to before the load.');
+  // the run of the refused file (a ship on land) is no longer one Undo away
+  await expect(undoBar).toBeHidden();
+  expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
+  expect(await shipNames(page)).toBeNull();
+});
+
+test('a file refused for land, started and the page reloaded before the index is ready: the restored run is checked and stopped', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  await load(page, ON_LAND, 'land.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  await start(page);
+  // the page saves the run every 2 s (IndexedDB, or localStorage): wait for one saved after Start
+  await page.waitForFunction(() => {
+    const s = window.__mts.sessionSave();
+    return (
+      (s.writtenStepCount ?? 0) > 0 || (localStorage.getItem('mts.session.v1') ?? '').includes('"Other"')
+    );
+  });
+  await page.reload(); // the coastline is still held: the restored run comes back unchecked
+  await expect(page.locator('#notice')).toContainText('Restored your run at t =');
+  expect(await shipNames(page)).toEqual(['Own', 'Other']);
+  expect(await landState(page)).toBe('loading');
+  release();
+  await expect(page.locator('#error-banner')).toContainText(
+    'Your restored run was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
+    { timeout: 60_000 },
+  );
+  expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
 });
 
 test('two files refused for land, both before the index: the page goes back to before the first', async ({
@@ -129,8 +186,10 @@ test('two files refused for land, both before the index: the page goes back to b
   expect(await landState(page)).toBe('loading');
   release();
   const banner = page.locator('#error-banner');
-  await expect(banner).toContainText('second.json was not loaded — ships[1] ("Other")', { timeout: 60_000 });
-  await expect(banner).toContainText('the load is undone. Nothing was changed.');
+  await expect(banner).toContainText('second.json was refused — ships[1] ("Other")', { timeout: 60_000 });
+  await expect(banner).toContainText(
+    'Found once the coastline was ready: the page is back to before the load.',
+  );
   // not back to first.json (refused too), but to what was there before it
   expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
   await start(page);
@@ -192,4 +251,28 @@ test('traffic generated before the index is ready is generated again on water wh
   const after = await saved();
   expect(after.ships).toHaveLength(201);
   expect(cli(after)).toEqual({ code: 0, stderr: '' });
+});
+
+test('traffic generated before the index is ready and already running keeps its ships, and the run is told they were not checked for land', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const release = await holdCoastline(page);
+  await openApp(page);
+  await page.locator('summary', { hasText: 'Generate traffic' }).click();
+  const gen = page.locator('.generate-form');
+  await gen.getByLabel('Seed').fill('1');
+  await gen.getByLabel('Ships').fill('200');
+  await gen.getByRole('button', { name: 'Generate traffic' }).click();
+  await expect(page.locator('#notice')).toContainText('Generated 200 ships (seed 1). Press Start.');
+  await start(page);
+  await expect.poll(async () => (await shipNames(page))?.length).toBe(201);
+  const names = await shipNames(page);
+  release();
+  await expect(page.locator('#error-banner')).toContainText(
+    "The run's traffic was generated before the coastline was ready and was not checked for land: Reset and Generate again",
+    { timeout: 60_000 },
+  );
+  expect(await page.evaluate(() => window.__mts.state())).toBe('running');
+  expect(await shipNames(page)).toEqual(names);
 });
