@@ -121,6 +121,11 @@ test('a file with a ship starting on land is refused naming it, nothing changed;
   await openApp(page);
   const lat0 = await field(page, 'Latitude (°)').inputValue();
   const lng0 = await field(page, 'Longitude (°)').inputValue();
+  // The coastline index is ready: the file is refused before anything changes (the late path, a
+  // load before the index, is the next tests' and load-before-coastline.spec.ts's).
+  await expect
+    .poll(() => page.evaluate(() => window.__mtsTraffic?.encounterStats().land), { timeout: 60_000 })
+    .toBe('ready');
   const onLand = {
     ...TO_THE_BEACH,
     name: 'One in the dunes',
@@ -222,9 +227,11 @@ test('a load never waits for the coastline index: it applies at once, and is und
   expect(await field(page, 'Latitude (°)').inputValue()).toBe('52.37');
   release();
   const banner = page.locator('#error-banner');
-  await expect(banner).toContainText('dunes.json was not loaded', { timeout: 60_000 });
+  await expect(banner).toContainText('dunes.json was refused', { timeout: 60_000 });
   await expect(banner).toContainText('ships[2] ("Dune"): starts on land at 52.37000°, 4.60000°');
-  await expect(banner).toContainText('the load is undone. Nothing was changed.');
+  await expect(banner).toContainText(
+    'Found once the coastline was ready: the page is back to before the load.',
+  );
   expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
   await expect.poll(() => page.evaluate(() => window.__mts.map().trafficStats().drawn)).toBe(0);
 });
