@@ -527,7 +527,7 @@ function checkPacked(raw: unknown): PackedCheckpoint {
   return raw as unknown as PackedCheckpoint;
 }
 
-/** The packed checkpoint as JSON text (for localStorage), exact. */
+/** The packed checkpoint as JSON text (for a text-only store: the page's fallback), exact. */
 export function encodePackedCheckpoint(p: PackedCheckpoint): string {
   return encodeData(p);
 }

@@ -5,16 +5,8 @@ import { buildWorld } from '../../../src/io/scenario';
 import { appendSample, emptyTrack, type MutableTrack } from '../../../src/sim/trials/index';
 import { recordingScenario } from './recordingScenario';
 
-const COLUMNS = [
-  'tS',
-  'northM',
-  'eastM',
-  'headingRad',
-  'speedMps',
-  'rudderRad',
-  'rotRadPerS',
-  'driftRad',
-] as const;
+/** Every column of a trial track (from the track itself, not from the store under test). */
+const COLUMNS = Object.keys(emptyTrack()) as (keyof MutableTrack)[];
 
 /** Every value's bits, column by column (so −0 ≠ 0 and NaN = NaN). */
 function bits(t: MutableTrack): string[] {
