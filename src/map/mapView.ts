@@ -71,6 +71,8 @@ export interface MapView {
   shipScreenPoint(index: number): { x: number; y: number } | null;
   /** Number of trail vertices currently drawn for ship `index` (for tests and the bench). */
   trailVertexCount(index: number): number;
+  /** The trail of ship `index` as drawn (oldest first, continuous longitudes); empty if none. For tests. */
+  trailPoints(index: number): LatLngDeg[];
   /**
    * The wind and current arrows drawn at the steered ship (map/environmentArrows.ts; drawn from
    * the snapshot in update()), as their paths: for tests. Null where none is drawn.

@@ -18,5 +18,6 @@ export const nullMapView: MapView = {
   trafficStats: () => ({ drawn: 0, hulls: 0, symbols: 0, events: 0 }),
   shipScreenPoint: () => null,
   trailVertexCount: () => 0,
+  trailPoints: () => [],
   destroy() {},
 };

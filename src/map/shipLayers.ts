@@ -11,7 +11,7 @@
 import type { Geodesy, LatLngDeg } from '../geo/geodesy';
 import type { ShipSnapshot, WorldSnapshot } from '../sim/ship';
 import { shipOutline } from './hull';
-import { Trail, type TrailOptions } from './trail';
+import { Trail, type TrailOptions, type TrailPath } from './trail';
 
 export type OutlineKind = 'hull' | 'symbol';
 
@@ -20,16 +20,19 @@ export type OutlineKind = 'hull' | 'symbol';
  * (trail line and outline).
  */
 export interface ShipDrawer<G> {
-  /** Creates the (empty) trail line and outline of ship `index`. */
-  create(index: number): G;
+  /**
+   * Creates the (empty) trail line and outline of ship `index`. `trail` is the ship's path, read
+   * by index (no object per point) whenever the calls below say it changed; keep it.
+   */
+  create(index: number, trail: TrailPath): G;
   /** Called once the new ship is registered (it is then the last of `ShipLayers.graphics()`). */
   added?(g: G): void;
   /** One point was added at the end of the trail. */
-  appendTrail(g: G, p: LatLngDeg): void;
-  /** The last point of the trail (the moving tail) was replaced by `p`. */
-  moveTrailTail(g: G, p: LatLngDeg): void;
-  /** The trail was thinned: draw this path whole. */
-  rebuildTrail(g: G, points: readonly LatLngDeg[]): void;
+  appendTrail(g: G): void;
+  /** The last point of the trail (the moving tail) moved. */
+  moveTrailTail(g: G): void;
+  /** The trail was thinned or moved by 360°: draw it whole. */
+  rebuildTrail(g: G): void;
   /** Redraws the outline through these corners. */
   setOutline(g: G, points: readonly LatLngDeg[]): void;
   /** The outline changed from hull to symbol or back (or was drawn the first time): restyle it. */
@@ -74,13 +77,9 @@ export class ShipLayers<G> {
     for (const s of snapshot.ships) {
       const d = this.state(s.index);
       const change = d.trail.push(s.latDeg, s.lngDeg, s.courseDeg);
-      if (change === 'rebuild') {
-        this.drawer.rebuildTrail(d.graphics, d.trail.points);
-      } else if (change !== 'none') {
-        const p = d.trail.points[d.trail.length - 1];
-        if (change === 'append') this.drawer.appendTrail(d.graphics, p);
-        else this.drawer.moveTrailTail(d.graphics, p);
-      }
+      if (change === 'rebuild') this.drawer.rebuildTrail(d.graphics);
+      else if (change === 'append') this.drawer.appendTrail(d.graphics);
+      else if (change === 'tail') this.drawer.moveTrailTail(d.graphics);
       this.drawOutline(s);
     }
     // Indices are unique: as many ships drawn as in the snapshot means none is gone (the usual
@@ -108,7 +107,7 @@ export class ShipLayers<G> {
     let moved = false;
     for (const d of this.ships.values()) {
       if (!d.trail.moveNear(refLngDeg)) continue;
-      this.drawer.rebuildTrail(d.graphics, d.trail.points);
+      this.drawer.rebuildTrail(d.graphics);
       moved = true;
     }
     if (moved) this.redrawOutlines();
@@ -130,6 +129,11 @@ export class ShipLayers<G> {
     return this.ships.get(index)?.trail.length ?? 0;
   }
 
+  /** Ship `index`'s trail points (copies; empty if it has none). */
+  trailPoints(index: number): LatLngDeg[] {
+    return this.ships.get(index)?.trail.toArray() ?? [];
+  }
+
   /** The drawn objects of every ship, in the order the ships appeared. */
   *graphics(): IterableIterator<G> {
     for (const d of this.ships.values()) yield d.graphics;
@@ -138,9 +142,10 @@ export class ShipLayers<G> {
   private state(index: number): ShipState<G> {
     let d = this.ships.get(index);
     if (!d) {
-      const graphics = this.drawer.create(index);
+      const trail = new Trail(this.opts.trailOptions?.() ?? {}, this.opts.geodesy);
+      const graphics = this.drawer.create(index, trail);
       d = {
-        trail: new Trail(this.opts.trailOptions?.() ?? {}, this.opts.geodesy),
+        trail,
         graphics,
         kind: null,
         seen: 0,
@@ -153,8 +158,8 @@ export class ShipLayers<G> {
 
   private drawOutline(s: ShipSnapshot): void {
     const d = this.ships.get(s.index);
-    if (!d || d.trail.length === 0) return;
-    const tail = d.trail.points[d.trail.length - 1];
+    const tail = d?.trail.lastPoint();
+    if (!d || !tail) return;
     const o = shipOutline(tail, s.headingDeg, s.lengthM, s.breadthM, this.drawer.zoom(), this.opts.geodesy);
     this.drawer.setOutline(d.graphics, o.points);
     if (o.kind !== d.kind) {
@@ -173,7 +178,7 @@ export class ShipLayers<G> {
   private followFirst(): void {
     const first = this.last?.ships[0];
     const d = first ? this.ships.get(first.index) : undefined;
-    if (!d || d.trail.length === 0) return;
-    this.drawer.keepCentred(d.trail.points[d.trail.length - 1]);
+    const tail = d?.trail.lastPoint();
+    if (tail) this.drawer.keepCentred(tail);
   }
 }

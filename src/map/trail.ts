@@ -9,6 +9,10 @@
  *
  * Chord error of a turn of radius R with tolerance θ: R·(1 − cos(θ/2)) ≈ 8.6e-5·R for θ = 1.5°.
  *
+ * Storage is one Float64Array of interleaved lat/lng (grown by doubling up to the bound), not an
+ * object per point: over hours a trail holds thousands of vertices per ship, and an object of two
+ * boxed doubles per vertex is what made the page's JS heap grow with the run (issue 10, item 6).
+ *
  * Longitudes are stored continuous (unwrapped: each point within 180° of the previous one), so a
  * track across the antimeridian is one unbroken line; LatLng consumers that wrap (Google) do not care.
  *
@@ -37,6 +41,14 @@ export interface TrailOptions {
  */
 export type TrailChange = 'none' | 'tail' | 'append' | 'rebuild';
 
+/** A trail's path as its drawers read it: points by index (0 the oldest), no object per point. */
+export interface TrailPath {
+  /** Number of points: committed vertices, then the moving tail when there is one. */
+  readonly length: number;
+  latDegAt(i: number): number;
+  lngDegAt(i: number): number;
+}
+
 /** Signed smallest difference a − b of two angles, degrees in (−180, 180]. */
 export function angleDiffDeg(a: number, b: number): number {
   let d = (a - b) % 360;
@@ -50,24 +62,27 @@ export function unwrapLngDeg(lngDeg: number, refLngDeg: number): number {
   return refLngDeg + angleDiffDeg(lngDeg, refLngDeg);
 }
 
-/** A trail point: its own (the tail is moved in place). */
-interface MutablePoint {
-  lat: number;
-  lng: number;
-}
+/** Points the storage starts with (it doubles as the trail grows, up to the bound). */
+const INITIAL_CAPACITY = 64;
 
-export class Trail {
+export class Trail implements TrailPath {
   private readonly angleTolDeg: number;
+  private readonly maxVertices: number;
   private readonly maxSegmentM: number;
   private readonly minSegmentM: number;
-  private readonly maxVertices: number;
   private readonly nearLngDeg: number | undefined;
-  private pts: MutablePoint[] = [];
+  /** Interleaved lat, lng (degrees) of the path's points. */
+  private xy: Float64Array;
+  private n = 0;
   /** True when the last point is the moving tail (not a committed vertex). */
   private tail = false;
-  private last: MutablePoint | null = null;
+  /** Index of the last committed vertex, −1 before the first point. */
+  private lastIdx = -1;
   private lastCourseDeg = 0;
-  private readonly scratch: MutablePoint = { lat: 0, lng: 0 };
+  // Scratch points for the geodesy calls and for lastPoint(): a frame allocates nothing.
+  private readonly cand = { lat: 0, lng: 0 };
+  private readonly from = { lat: 0, lng: 0 };
+  private readonly end = { lat: 0, lng: 0 };
 
   constructor(
     opts: TrailOptions = {},
@@ -78,18 +93,45 @@ export class Trail {
     this.minSegmentM = opts.minSegmentM ?? 0.5;
     this.maxVertices = Math.max(8, opts.maxVertices ?? 2000);
     this.nearLngDeg = opts.nearLngDeg;
-  }
-
-  /**
-   * The path to draw: committed vertices, then the tail. Do not mutate; the tail's object is
-   * updated in place by later pushes (copy it to keep its position).
-   */
-  get points(): readonly LatLngDeg[] {
-    return this.pts;
+    this.xy = new Float64Array(2 * Math.min(INITIAL_CAPACITY, this.maxVertices + 1));
   }
 
   get length(): number {
-    return this.pts.length;
+    return this.n;
+  }
+
+  /** Points the storage holds room for (it grows by doubling, never past the bound + 1). */
+  get capacity(): number {
+    return this.xy.length / 2;
+  }
+
+  latDegAt(i: number): number {
+    return this.xy[2 * i];
+  }
+
+  lngDegAt(i: number): number {
+    return this.xy[2 * i + 1];
+  }
+
+  /** Point `i` as a new object (tests, rare rebuilds; drawers on the hot path read by index). */
+  pointAt(i: number): LatLngDeg {
+    return { lat: this.xy[2 * i], lng: this.xy[2 * i + 1] };
+  }
+
+  /** Every point as new objects, oldest first. */
+  toArray(): LatLngDeg[] {
+    const out: LatLngDeg[] = [];
+    for (let i = 0; i < this.n; i++) out.push(this.pointAt(i));
+    return out;
+  }
+
+  /**
+   * The latest point (the ship's drawn position), in an object of the trail's own that the next
+   * call overwrites: read it at once, copy it to keep it. Null while empty.
+   */
+  lastPoint(): LatLngDeg | null {
+    if (this.n === 0) return null;
+    return this.read(this.n - 1, this.end);
   }
 
   /**
@@ -100,20 +142,20 @@ export class Trail {
    * when it moved: the caller redraws the trail whole (and the outline at its tail).
    */
   moveNear(refLngDeg: number): boolean {
-    const tail = this.pts.at(-1);
-    if (!tail) return false;
-    const shift = unwrapLngDeg(tail.lng, refLngDeg) - tail.lng;
+    if (this.n === 0) return false;
+    const tailLng = this.lngDegAt(this.n - 1);
+    const shift = unwrapLngDeg(tailLng, refLngDeg) - tailLng;
     // unwrapLngDeg gives a multiple of 360 up to rounding: snap it to a whole number of turns
     const k = Math.round(shift / 360);
     if (k === 0) return false;
-    for (const p of this.pts) p.lng += k * 360;
+    for (let i = 0; i < this.n; i++) this.xy[2 * i + 1] += k * 360;
     return true;
   }
 
   clear(): void {
-    this.pts = [];
+    this.n = 0;
     this.tail = false;
-    this.last = null;
+    this.lastIdx = -1;
   }
 
   /**
@@ -121,53 +163,46 @@ export class Trail {
    * taken from the bearing of the move since the previous push.
    */
   push(latDeg: number, lngDeg: number, courseDeg?: number): TrailChange {
-    const prev = this.pts.length > 0 ? this.pts[this.pts.length - 1] : null;
-    const ref = prev ? prev.lng : this.nearLngDeg;
-    // The candidate point lives in a scratch object: a frame allocates only when a point is appended
-    // (the moving tail is updated in place), not once per ship per frame.
-    const p = this.scratch;
+    const ref = this.n > 0 ? this.lngDegAt(this.n - 1) : this.nearLngDeg;
+    const p = this.cand;
     p.lat = latDeg;
     p.lng = ref === undefined ? lngDeg : unwrapLngDeg(lngDeg, ref);
-    if (!prev || !this.last) {
-      const first = { lat: p.lat, lng: p.lng };
-      this.pts.push(first);
-      this.last = first;
+    if (this.n === 0) {
+      this.append(p);
+      this.lastIdx = 0;
       this.lastCourseDeg = courseDeg ?? 0;
       this.tail = false;
       return 'append';
     }
-    const d = this.geodesy.computeDistanceBetween(this.last, p);
+    const last = this.read(this.lastIdx, this.from);
+    const d = this.geodesy.computeDistanceBetween(last, p);
     if (d < this.minSegmentM) {
       if (!this.tail) return 'none';
-      prev.lat = p.lat;
-      prev.lng = p.lng;
+      this.write(this.n - 1, p);
       return 'tail';
     }
     let course = courseDeg;
     if (course === undefined) {
-      const from = this.geodesy.computeDistanceBetween(prev, p) > 0 ? prev : this.last;
+      const prev = this.read(this.n - 1, this.end);
+      const from = this.geodesy.computeDistanceBetween(prev, p) > 0 ? prev : last;
       course = this.geodesy.computeHeading(from, p);
     }
     const commit =
       Math.abs(angleDiffDeg(course, this.lastCourseDeg)) > this.angleTolDeg || d >= this.maxSegmentM;
     let change: TrailChange;
-    let point: MutablePoint;
     if (this.tail) {
-      // The tail is never the last committed vertex (`last`): moving it in place is safe.
-      prev.lat = p.lat;
-      prev.lng = p.lng;
-      point = prev;
+      // The tail is never the last committed vertex: moving it in place is safe.
+      this.write(this.n - 1, p);
       change = 'tail';
     } else {
-      point = { lat: p.lat, lng: p.lng };
-      this.pts.push(point);
+      this.append(p);
       change = 'append';
     }
     if (commit) {
-      this.last = point;
+      this.lastIdx = this.n - 1;
       this.lastCourseDeg = course;
       this.tail = false;
-      if (this.pts.length > this.maxVertices) {
+      if (this.n > this.maxVertices) {
         this.thinOlderHalf();
         change = 'rebuild';
       }
@@ -177,12 +212,39 @@ export class Trail {
     return change;
   }
 
-  /** Drops every second vertex of the older half (keeps the first point). */
+  private read(i: number, out: { lat: number; lng: number }): LatLngDeg {
+    out.lat = this.xy[2 * i];
+    out.lng = this.xy[2 * i + 1];
+    return out;
+  }
+
+  private write(i: number, p: LatLngDeg): void {
+    this.xy[2 * i] = p.lat;
+    this.xy[2 * i + 1] = p.lng;
+  }
+
+  private append(p: LatLngDeg): void {
+    if (2 * (this.n + 1) > this.xy.length) {
+      // Never past the bound: the path holds at most maxVertices + 1 points (thinned on commit).
+      const grown = new Float64Array(2 * Math.min(2 * (this.xy.length / 2), this.maxVertices + 1));
+      grown.set(this.xy);
+      this.xy = grown;
+    }
+    this.write(this.n++, p);
+  }
+
+  /** Drops every second vertex of the older half (keeps the first point), in place. */
   private thinOlderHalf(): void {
-    const half = Math.floor(this.pts.length / 2);
-    const out: MutablePoint[] = [];
-    for (let i = 0; i < half; i++) if (i % 2 === 0) out.push(this.pts[i]);
-    for (let i = half; i < this.pts.length; i++) out.push(this.pts[i]);
-    this.pts = out;
+    const half = Math.floor(this.n / 2);
+    let k = 0;
+    for (let i = 0; i < this.n; i++) {
+      if (i < half && i % 2 !== 0) continue;
+      this.xy[2 * k] = this.xy[2 * i];
+      this.xy[2 * k + 1] = this.xy[2 * i + 1];
+      k++;
+    }
+    this.n = k;
+    // The last committed vertex is the last point (thinning follows a commit).
+    this.lastIdx = k - 1;
   }
 }

@@ -119,3 +119,41 @@ export function isSea(rgb: number[]): boolean {
   const d = (q: number[]) => Math.abs(rgb[0] - q[0]) + Math.abs(rgb[1] - q[1]) + Math.abs(rgb[2] - q[2]);
   return d(SEA_RGB) < d(LAND_RGB) && d(SEA_RGB) < 60;
 }
+
+/**
+ * For each point: whether a pixel within `radiusPx` of it (a square) is within `tol` (sum of the
+ * RGB differences) of `rgb` — a line of that colour passes there. Decodes the PNG once, in the page.
+ */
+export async function colourNear(
+  page: Page,
+  png: Buffer,
+  points: { x: number; y: number }[],
+  rgb: [number, number, number],
+  radiusPx = 2,
+  tol = 60,
+): Promise<boolean[]> {
+  return page.evaluate(
+    async ({ b64, points, rgb, radiusPx, tol }) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const ctx = c.getContext('2d')!;
+      ctx.drawImage(img, 0, 0);
+      const d = ctx.getImageData(0, 0, c.width, c.height).data;
+      return points.map(({ x, y }) => {
+        for (let j = y - radiusPx; j <= y + radiusPx; j++)
+          for (let i = x - radiusPx; i <= x + radiusPx; i++) {
+            if (i < 0 || j < 0 || i >= c.width || j >= c.height) continue;
+            const k = (j * c.width + i) * 4;
+            if (Math.abs(d[k] - rgb[0]) + Math.abs(d[k + 1] - rgb[1]) + Math.abs(d[k + 2] - rgb[2]) <= tol)
+              return true;
+          }
+        return false;
+      });
+    },
+    { b64: png.toString('base64'), points, rgb, radiusPx, tol },
+  );
+}

@@ -6,7 +6,16 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 
-import { analysePng, isLand, isSea, setView, toPixel, waitForLand, type View } from './map-helpers';
+import {
+  analysePng,
+  colourNear,
+  isLand,
+  isSea,
+  setView,
+  toPixel,
+  waitForLand,
+  type View,
+} from './map-helpers';
 import { shipColor } from '../../src/style/palette';
 
 /** Ship 0's colour, from the palette the map and charts share. */
@@ -207,4 +216,50 @@ test('the ship is drawn to scale when zoomed in, as a symbol when zoomed out, an
   // the fixed-size heading symbol (24 px long) is visible though the hull would be < 1 px
   expect(sym.counted).toBeGreaterThan(25);
   expect(sym.counted).toBeLessThan(400);
+});
+
+test('the trail is drawn along its whole path (trail canvas), and again after a pan and a zoom', async ({
+  page,
+}) => {
+  // The view stays put while the trail grows: the first picture is the segments stroked one by
+  // one as they were committed; the pan and the zoom redraw the trail canvas whole.
+  const start: View = { lat: 21.5, lng: 91.4, zoom: 14 };
+  await setView(page, { lat: start.lat + 0.004, lng: start.lng + 0.004, zoom: start.zoom });
+  await textbox(page, 'Latitude (°)').fill(String(start.lat));
+  await textbox(page, 'Longitude (°)').fill(String(start.lng));
+  await startTurning(page);
+  const count = () => page.evaluate(() => window.__mts.map().trailVertexCount(0));
+  await expect.poll(count, { timeout: 30_000 }).toBeGreaterThan(90);
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const pts = await page.evaluate(() => window.__mts.map().trailPoints(0));
+  expect(pts.length).toBeGreaterThan(90);
+  const mean = (xs: number[]) => xs.reduce((a, b) => a + b, 0) / xs.length;
+  const lat = mean(pts.map((p) => p.lat));
+  const lng = mean(pts.map((p) => p.lng));
+  const last = pts[pts.length - 1];
+  const views: [string, View | null][] = [
+    ['offline-trail-grown', null],
+    ['offline-trail-panned', { lat, lng, zoom: 14 }],
+    ['offline-trail-zoomed-out', { lat: lat - 0.002, lng: lng + 0.003, zoom: 13 }],
+  ];
+  for (const [name, moveTo] of views) {
+    if (moveTo) await setView(page, moveTo);
+    // Leaflet animates a pan within the screen (0.25 s): let it end before the screenshot.
+    await page.waitForTimeout(600);
+    const view = moveTo ?? { lat: start.lat + 0.004, lng: start.lng + 0.004, zoom: start.zoom };
+    const { png, w, h } = await mapShot(page, name);
+    const ship = toPixel(view, w, h, last.lat, last.lng);
+    const startMarker = toPixel(view, w, h, pts[0].lat, pts[0].lng);
+    // Midpoints of the segments stroked on the trail canvas (all but the tail), away from the hull
+    // and from the start marker (drawn over the trail's first point).
+    const mids = pts
+      .slice(0, -2)
+      .map((p, i) => toPixel(view, w, h, (p.lat + pts[i + 1].lat) / 2, (p.lng + pts[i + 1].lng) / 2))
+      .filter((m) => Math.hypot(m.x - ship.x, m.y - ship.y) > 30)
+      .filter((m) => Math.hypot(m.x - startMarker.x, m.y - startMarker.y) > 10);
+    expect(mids.length, name).toBeGreaterThan(30);
+    const hits = await colourNear(page, png, mids, SHIP0_RGB);
+    const missed = mids.filter((_, i) => !hits[i]);
+    expect(missed, `${name}: segment midpoints with no trail colour near`).toEqual([]);
+  }
 });

@@ -32,6 +32,7 @@ import { ScreenProjection } from '../traffic/webMercator';
 import { createGoogleTrafficOverlay, type GoogleTrafficOverlay } from './googleTrafficOverlay';
 import { shipColor } from '../../style/palette';
 import { ShipLayers, type ShipDrawer } from '../shipLayers';
+import type { TrailPath } from '../trail';
 import { ARROW_COLORS, EnvironmentArrows, type ArrowKind } from '../environmentArrows';
 import { googleGeodesy } from './googleGeodesy';
 import type { GoogleLibraries } from './googleLoader';
@@ -52,6 +53,7 @@ export interface GoogleMapOptions {
 interface ShipDrawing {
   readonly line: google.maps.Polyline;
   readonly outline: google.maps.Polygon;
+  readonly trail: TrailPath;
 }
 
 export function toMapType(s: string | undefined): GoogleMapType {
@@ -234,6 +236,10 @@ export class GoogleMapView implements MapView {
     return this.ships.trailVertexCount(index);
   }
 
+  trailPoints(index: number): LatLngDeg[] {
+    return this.ships.trailPoints(index);
+  }
+
   destroy(): void {
     this.clear();
     this.trafficOverlay.destroy();
@@ -261,8 +267,10 @@ export class GoogleMapView implements MapView {
   private shipDrawer(): ShipDrawer<ShipDrawing> {
     const { core, maps } = this.libs;
     const map = this.map;
+    // Google's polyline path holds one LatLng per vertex (its API has no other form).
+    const latLngAt = (t: TrailPath, i: number) => new core.LatLng(t.latDegAt(i), t.lngDegAt(i));
     return {
-      create: (index) => {
+      create: (index, trail) => {
         const color = shipColor(index);
         const line = new maps.Polyline({
           map,
@@ -283,14 +291,18 @@ export class GoogleMapView implements MapView {
           clickable: false,
           zIndex: 20,
         });
-        return { line, outline };
+        return { line, outline, trail };
       },
-      appendTrail: (d, p) => d.line.getPath().push(new core.LatLng(p.lat, p.lng)),
-      moveTrailTail: (d, p) => {
+      appendTrail: (d) => d.line.getPath().push(latLngAt(d.trail, d.trail.length - 1)),
+      moveTrailTail: (d) => {
         const path = d.line.getPath();
-        path.setAt(path.getLength() - 1, new core.LatLng(p.lat, p.lng));
+        path.setAt(path.getLength() - 1, latLngAt(d.trail, d.trail.length - 1));
       },
-      rebuildTrail: (d, points) => d.line.setPath(points.map((p) => new core.LatLng(p.lat, p.lng))),
+      rebuildTrail: (d) => {
+        const path: google.maps.LatLng[] = [];
+        for (let i = 0; i < d.trail.length; i++) path.push(latLngAt(d.trail, i));
+        d.line.setPath(path);
+      },
       setOutline: (d, points) => d.outline.setPath(points.map((p) => new core.LatLng(p.lat, p.lng))),
       setOutlineKind: (d, kind) =>
         d.outline.setOptions({ strokeColor: kind === 'hull' ? '#111111' : '#ffffff', strokeWeight: 1 }),

@@ -2,9 +2,10 @@
  * The offline map (the default provider; needs no network and no tiles): Leaflet on a sea-coloured
  * background with the bundled Natural Earth land (landLayer.ts), a labelled graticule, a metric +
  * nautical scale bar, optional user-given XYZ tiles, and the ships: trail (decimated, trail.ts) and
- * hull to scale or heading symbol (hull.ts), on a canvas renderer of their own above the land, the
- * outlines kept in front of the trails. Per frame nothing is allocated per trail vertex: the tail
- * and the outline's corners are moved in place, and only the trail's last chunk is re-projected.
+ * hull to scale or heading symbol (hull.ts) above the land: the trails on a canvas of their own drawn
+ * from the trails' typed storage (trailCanvasLayer.ts), each trail's last segment and the outlines
+ * on a Leaflet canvas renderer in front (offlineShipDrawer.ts). Per frame nothing is allocated per
+ * trail vertex, and the JS heap holds no object per vertex.
  *
  * Leaflet's keyboard handler is off (`keyboard: false`): the arrow keys steer the ship.
  * Longitudes: clicks are reported wrapped to (−180, 180]; ships and trails are drawn with
@@ -24,14 +25,14 @@ import type { WorldSnapshot } from '../../sim/ship';
 import type { MapAnnotation, MapEventMarker, MapShipStyle, MapView } from '../mapView';
 import { unwrappedLngs, type GeoBounds } from '../traffic/bounds';
 import type { DrawStats } from '../traffic/trafficPainter';
-import { redrawMinPx, screenMovePx } from '../redrawRule';
 import { TrafficScene } from '../traffic/trafficScene';
 import { TrafficCanvasLayer } from './trafficCanvasLayer';
-import { shipColor } from '../../style/palette';
-import { ShipLayers, type ShipDrawer } from '../shipLayers';
+import { ShipLayers } from '../shipLayers';
 import { ARROW_COLORS, EnvironmentArrows, type ArrowKind } from '../environmentArrows';
 import { unwrapLngDeg } from '../trail';
 import { Graticule } from './graticule';
+import { offlineShipDrawer, type OfflineShipDrawing } from './offlineShipDrawer';
+import { TrailCanvasLayer } from './trailCanvasLayer';
 import { LandLayer } from './landLayer';
 import { ScaleBar } from './scaleBar';
 import { addTileLayers, parseTileUrls } from './tiles';
@@ -49,24 +50,6 @@ export interface OfflineMapOptions {
 export const DEFAULT_CENTER: LatLngDeg = { lat: 21.5, lng: 90.5 };
 export const DEFAULT_ZOOM = 5;
 
-/**
- * One ship's drawn objects: its trail as chunks of at most TRAIL_CHUNK points (each chunk starts at
- * the previous chunk's last point), and its outline. A frame patches only the last chunk — Leaflet
- * re-projects a whole polyline on every change, so one long polyline would cost (and allocate)
- * per vertex per frame; the older chunks stay as they are until the trail is thinned.
- */
-interface ShipDrawing {
-  readonly chunks: { readonly latlngs: L.LatLng[]; readonly line: L.Polyline }[];
-  readonly outlineLatLngs: L.LatLng[];
-  readonly outline: L.Polygon;
-  readonly color: string;
-  /** performance.now() when the outline or the trail's tail was last moved on the map. */
-  movedAtMs: number;
-}
-
-/** Points per trail chunk: the per-frame cost of extending a trail is bounded by this. */
-const TRAIL_CHUNK = 64;
-
 export class OfflineMapView implements MapView {
   readonly provider = 'offline' as const;
   readonly geodesy = undefined;
@@ -75,7 +58,8 @@ export class OfflineMapView implements MapView {
   private readonly land: LandLayer;
   private readonly graticule: Graticule;
   private readonly tiles: L.TileLayer[];
-  private readonly ships: ShipLayers<ShipDrawing>;
+  private readonly trails: TrailCanvasLayer;
+  private readonly ships: ShipLayers<OfflineShipDrawing>;
   private readonly annotations = L.layerGroup();
   private readonly traffic = new TrafficScene();
   private readonly trafficLayer: TrafficCanvasLayer;
@@ -114,7 +98,14 @@ export class OfflineMapView implements MapView {
 
     this.map.createPane('mtsShips').style.zIndex = '450';
     this.shipRenderer = L.canvas({ pane: 'mtsShips', padding: 0.3 });
-    this.ships = new ShipLayers(this.shipDrawer(), {
+    this.trails = new TrailCanvasLayer(this.map);
+    const drawer = offlineShipDrawer({
+      map: this.map,
+      renderer: this.shipRenderer,
+      trails: this.trails,
+      added: () => this.bringShipsToFront(),
+    });
+    this.ships = new ShipLayers(drawer, {
       trailOptions: () => ({ nearLngDeg: this.map.getCenter().lng }),
     });
     this.annotations.addTo(this.map);
@@ -278,10 +269,15 @@ export class OfflineMapView implements MapView {
     return this.ships.trailVertexCount(index);
   }
 
+  trailPoints(index: number): LatLngDeg[] {
+    return this.ships.trailPoints(index);
+  }
+
   destroy(): void {
     this.clear();
     this.resizeObserver?.disconnect();
     this.trafficLayer.destroy();
+    this.trails.destroy();
     this.land.destroy();
     this.graticule.destroy();
     for (const t of this.tiles) t.remove();
@@ -289,114 +285,6 @@ export class OfflineMapView implements MapView {
     this.container.classList.remove('mts-offline-map');
     delete this.container.dataset.mtsProvider;
     delete this.container.dataset.mtsLand;
-  }
-
-  /**
-   * Draws the ships on their own canvas: per ship a polyline trail (its LatLng array patched in
-   * place, then handed to setLatLngs) and a polygon outline, kept in front of the trails.
-   */
-  private shipDrawer(): ShipDrawer<ShipDrawing> {
-    const renderer = this.shipRenderer;
-    const map = this.map;
-    return {
-      create: (index) => {
-        const color = shipColor(index);
-        const outline = L.polygon([], {
-          renderer,
-          color: '#111111',
-          weight: 1,
-          fillColor: color,
-          fillOpacity: 0.9,
-          interactive: false,
-        }).addTo(map);
-        return { chunks: [], outlineLatLngs: [], outline, color, movedAtMs: -Infinity };
-      },
-      added: () => this.bringShipsToFront(),
-      appendTrail: (d, p) => {
-        let last = d.chunks.at(-1);
-        if (!last || last.latlngs.length >= TRAIL_CHUNK) {
-          const prev = last?.latlngs.at(-1);
-          last = this.newChunk(d, prev ? [L.latLng(prev.lat, prev.lng)] : []);
-        }
-        last.latlngs.push(L.latLng(p.lat, p.lng));
-        last.line.setLatLngs(last.latlngs);
-      },
-      moveTrailTail: (d, p) => {
-        const last = d.chunks.at(-1);
-        const tail = last?.latlngs.at(-1);
-        if (!last || !tail) return;
-        const now = performance.now();
-        // Not moved enough to see (redrawRule.ts): the tail stays as drawn until it has.
-        if (screenMovePx(tail, p, map.getZoom()) < redrawMinPx(now - d.movedAtMs)) return;
-        tail.lat = p.lat;
-        tail.lng = p.lng;
-        last.line.setLatLngs(last.latlngs);
-        d.movedAtMs = now;
-      },
-      rebuildTrail: (d, points) => {
-        for (const c of d.chunks) c.line.remove();
-        d.chunks.length = 0;
-        for (let i = 0; i < points.length; i += TRAIL_CHUNK - 1) {
-          const part = points.slice(i, i + TRAIL_CHUNK).map((p) => L.latLng(p.lat, p.lng));
-          if (part.length >= 2 || i === 0) this.newChunk(d, part);
-          if (i + TRAIL_CHUNK >= points.length) break;
-        }
-      },
-      setOutline: (d, points) => {
-        const ll = d.outlineLatLngs;
-        const now = performance.now();
-        if (ll.length !== points.length) {
-          ll.length = 0;
-          for (const p of points) ll.push(L.latLng(p.lat, p.lng));
-        } else {
-          // Not moved enough to see (redrawRule.ts): the outline stays as drawn until it has — a
-          // tenth of a pixel would redraw the ship canvas and re-composite the map for nothing.
-          const zoom = map.getZoom();
-          const minPx = redrawMinPx(now - d.movedAtMs);
-          let i = 0;
-          while (i < points.length && screenMovePx(ll[i], points[i], zoom) < minPx) i++;
-          if (i === points.length) return;
-          for (let i = 0; i < points.length; i++) {
-            ll[i].lat = points[i].lat;
-            ll[i].lng = points[i].lng;
-          }
-        }
-        d.outline.setLatLngs(ll);
-        d.movedAtMs = now;
-      },
-      // The symbol gets a light halo so it reads on land and sea alike.
-      setOutlineKind: (d, kind) =>
-        d.outline.setStyle(
-          kind === 'hull' ? { weight: 1, color: '#111111' } : { weight: 1, color: '#ffffff' },
-        ),
-      remove: (d) => {
-        for (const c of d.chunks) c.line.remove();
-        d.outline.remove();
-      },
-      zoom: () => map.getZoom(),
-      // Pans only when the ship is more than a pixel off centre.
-      keepCentred: (tail) => {
-        const pt = map.latLngToContainerPoint([tail.lat, tail.lng]);
-        const c = map.getSize().divideBy(2);
-        if (Math.abs(pt.x - c.x) > 1 || Math.abs(pt.y - c.y) > 1)
-          map.panTo([tail.lat, tail.lng], { animate: false });
-      },
-    };
-  }
-
-  /** A new trail chunk of ship `d`, drawn below the outlines. */
-  private newChunk(d: ShipDrawing, latlngs: L.LatLng[]): ShipDrawing['chunks'][number] {
-    const line = L.polyline(latlngs, {
-      renderer: this.shipRenderer,
-      color: d.color,
-      weight: 2,
-      opacity: 0.9,
-      interactive: false,
-    }).addTo(this.map);
-    line.bringToBack();
-    const chunk = { latlngs, line };
-    d.chunks.push(chunk);
-    return chunk;
   }
 
   /** Canvas draws in insertion order: keep the start marker above trails and the ships above all. */

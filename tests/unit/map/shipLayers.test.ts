@@ -3,39 +3,44 @@ import { describe, expect, it } from 'vitest';
 import type { Geodesy, LatLngDeg } from '../../../src/geo/geodesy';
 import { sphericalGeodesy as geo } from '../../../src/geo/spherical';
 import { ShipLayers, type OutlineKind, type ShipDrawer } from '../../../src/map/shipLayers';
-import type { TrailOptions } from '../../../src/map/trail';
+import type { TrailOptions, TrailPath } from '../../../src/map/trail';
 import type { ShipSnapshot, WorldSnapshot } from '../../../src/sim/ship';
 
 /** A fake provider: each ship's drawn path and outline as plain data, and a log of the calls. */
 interface FakeShip {
   readonly index: number;
+  readonly trail: TrailPath;
+  /** The path as the drawer was told it: copies, patched by the calls. */
   path: LatLngDeg[];
   outline: readonly LatLngDeg[];
   kind: OutlineKind | null;
   removed: boolean;
 }
 
+const pointOf = (t: TrailPath, i: number): LatLngDeg => ({ lat: t.latDegAt(i), lng: t.lngDegAt(i) });
+
 function fakeDrawer(initialZoom = 5) {
   const log: string[] = [];
   const centred: LatLngDeg[] = [];
   const state = { zoom: initialZoom };
   const drawer: ShipDrawer<FakeShip> = {
-    create: (index) => {
+    create: (index, trail) => {
       log.push(`create ${index}`);
-      return { index, path: [], outline: [], kind: null, removed: false };
+      return { index, trail, path: [], outline: [], kind: null, removed: false };
     },
     added: (g) => log.push(`added ${g.index}`),
-    appendTrail: (g, p) => {
+    appendTrail: (g) => {
       log.push(`append ${g.index}`);
-      g.path.push(p);
+      g.path.push(pointOf(g.trail, g.trail.length - 1));
     },
-    moveTrailTail: (g, p) => {
+    moveTrailTail: (g) => {
       log.push(`tail ${g.index}`);
-      g.path[g.path.length - 1] = p;
+      g.path[g.path.length - 1] = pointOf(g.trail, g.trail.length - 1);
     },
-    rebuildTrail: (g, points) => {
+    rebuildTrail: (g) => {
       log.push(`rebuild ${g.index}`);
-      g.path = [...points];
+      g.path = [];
+      for (let i = 0; i < g.trail.length; i++) g.path.push(pointOf(g.trail, i));
     },
     setOutline: (g, points) => {
       log.push(`outline ${g.index}`);
@@ -88,8 +93,8 @@ function layersWith(opts: { zoom?: number; trail?: TrailOptions; geodesy?: Geode
   const ships: FakeShip[] = [];
   const drawer: ShipDrawer<FakeShip> = {
     ...fake.drawer,
-    create: (index) => {
-      const g = fake.drawer.create(index);
+    create: (index, trail) => {
+      const g = fake.drawer.create(index, trail);
       ships.push(g);
       return g;
     },
