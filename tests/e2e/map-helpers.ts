@@ -56,6 +56,11 @@ export interface Analysis {
   rowLand: number[];
   /** Number of pixels close to `countRgb` (if given) within `countBox`. */
   counted: number;
+  /**
+   * With `line`: per point, whether a pixel within `radiusPx` of it (a square) is within `tol` of
+   * `rgb` (sum of the RGB differences) — a line of that colour passes there.
+   */
+  line: boolean[];
 }
 
 /** Decodes a PNG in the page and samples it. */
@@ -64,9 +69,10 @@ export async function analysePng(
   png: Buffer,
   points: { x: number; y: number }[],
   count?: { rgb: [number, number, number]; box: [number, number, number, number]; tol?: number },
+  line?: { rgb: [number, number, number]; radiusPx?: number; tol?: number },
 ): Promise<Analysis> {
   return page.evaluate(
-    async ({ b64, points, land, count }) => {
+    async ({ b64, points, land, count, line }) => {
       const img = new Image();
       img.src = `data:image/png;base64,${b64}`;
       await img.decode();
@@ -95,6 +101,13 @@ export async function analysePng(
           for (let x = Math.max(0, x0); x < Math.min(c.width, x1); x++)
             if (near(at(x, y), count.rgb, count.tol ?? 60)) counted++;
       }
+      const lineAt = ({ x, y }: { x: number; y: number }, n: NonNullable<typeof line>): boolean => {
+        const r = n.radiusPx ?? 2;
+        for (let j = Math.max(0, y - r); j <= Math.min(c.height - 1, y + r); j++)
+          for (let i = Math.max(0, x - r); i <= Math.min(c.width - 1, x + r); i++)
+            if (near(at(i, j), n.rgb, n.tol ?? 60)) return true;
+        return false;
+      };
       return {
         width: c.width,
         height: c.height,
@@ -103,9 +116,10 @@ export async function analysePng(
         ),
         rowLand,
         counted,
+        line: points.map((p) => (line ? lineAt(p, line) : false)),
       };
     },
-    { b64: png.toString('base64'), points, land: LAND_RGB, count },
+    { b64: png.toString('base64'), points, land: LAND_RGB, count, line },
   );
 }
 
@@ -118,42 +132,4 @@ export function isLand(rgb: number[]): boolean {
 export function isSea(rgb: number[]): boolean {
   const d = (q: number[]) => Math.abs(rgb[0] - q[0]) + Math.abs(rgb[1] - q[1]) + Math.abs(rgb[2] - q[2]);
   return d(SEA_RGB) < d(LAND_RGB) && d(SEA_RGB) < 60;
-}
-
-/**
- * For each point: whether a pixel within `radiusPx` of it (a square) is within `tol` (sum of the
- * RGB differences) of `rgb` — a line of that colour passes there. Decodes the PNG once, in the page.
- */
-export async function colourNear(
-  page: Page,
-  png: Buffer,
-  points: { x: number; y: number }[],
-  rgb: [number, number, number],
-  radiusPx = 2,
-  tol = 60,
-): Promise<boolean[]> {
-  return page.evaluate(
-    async ({ b64, points, rgb, radiusPx, tol }) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = document.createElement('canvas');
-      c.width = img.width;
-      c.height = img.height;
-      const ctx = c.getContext('2d')!;
-      ctx.drawImage(img, 0, 0);
-      const d = ctx.getImageData(0, 0, c.width, c.height).data;
-      return points.map(({ x, y }) => {
-        for (let j = y - radiusPx; j <= y + radiusPx; j++)
-          for (let i = x - radiusPx; i <= x + radiusPx; i++) {
-            if (i < 0 || j < 0 || i >= c.width || j >= c.height) continue;
-            const k = (j * c.width + i) * 4;
-            if (Math.abs(d[k] - rgb[0]) + Math.abs(d[k + 1] - rgb[1]) + Math.abs(d[k + 2] - rgb[2]) <= tol)
-              return true;
-          }
-        return false;
-      });
-    },
-    { b64: png.toString('base64'), points, rgb, radiusPx, tol },
-  );
 }

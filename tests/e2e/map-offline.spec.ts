@@ -6,16 +6,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 
-import {
-  analysePng,
-  colourNear,
-  isLand,
-  isSea,
-  setView,
-  toPixel,
-  waitForLand,
-  type View,
-} from './map-helpers';
+import { analysePng, isLand, isSea, setView, toPixel, waitForLand, type View } from './map-helpers';
 import { shipColor } from '../../src/style/palette';
 
 /** Ship 0's colour, from the palette the map and charts share. */
@@ -258,8 +249,8 @@ test('the trail is drawn along its whole path (trail canvas), and again after a 
       .filter((m) => Math.hypot(m.x - ship.x, m.y - ship.y) > 30)
       .filter((m) => Math.hypot(m.x - startMarker.x, m.y - startMarker.y) > 10);
     expect(mids.length, name).toBeGreaterThan(30);
-    const hits = await colourNear(page, png, mids, SHIP0_RGB);
-    const missed = mids.filter((_, i) => !hits[i]);
+    const { line } = await analysePng(page, png, mids, undefined, { rgb: SHIP0_RGB });
+    const missed = mids.filter((_, i) => !line[i]);
     expect(missed, `${name}: segment midpoints with no trail colour near`).toEqual([]);
   }
 });

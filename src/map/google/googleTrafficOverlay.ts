@@ -1,14 +1,18 @@
 /**
  * The Google provider's traffic layer: a google.maps.OverlayView holding one <canvas> the size of
  * the map in its overlayLayer pane, on which TrafficPainter draws every ship and event marker.
- * Google calls `draw()` whenever the view changes; the app calls `redraw()` for a new snapshot
- * (drawn only when it changes the picture).
+ * Google calls `draw()` whenever the view changes; the app calls `redraw()` for a new snapshot,
+ * drawn by the offline traffic canvas's rules: only when it changes the picture (sub-pixel moves
+ * at most every SUBPIXEL_REDRAW_MS, redrawRule.ts), and in a frame no other heavy view job has
+ * taken (frame/frameSlot.ts; else in the next one).
  * The canvas is placed at the map container's top-left in the pane's div-pixel coordinates
  * (fromContainerPixelToLatLng → fromLatLngToDivPixel), so it lines up however the panes moved.
  *
  * The class is built at run time (`extends maps.OverlayView`): the base class exists only once
  * the Maps library has loaded.
  */
+import { frameSlot } from '../../frame/frameSlot';
+import { fitCanvas } from '../fitCanvas';
 import type { TrafficPainter } from '../traffic/trafficPainter';
 import type { MapViewport } from '../traffic/webMercator';
 import type { GoogleLibraries } from './googleLoader';
@@ -36,6 +40,9 @@ export function createGoogleTrafficOverlay(
     };
   };
 
+  let lastDrawMs = -Infinity;
+  let redrawFrame = 0;
+
   class TrafficOverlay extends libs.maps.OverlayView {
     private canvas: HTMLCanvasElement | null = null;
 
@@ -59,19 +66,12 @@ export function createGoogleTrafficOverlay(
       const at = topLeft ? proj.fromLatLngToDivPixel(topLeft) : null;
       canvas.style.left = `${at?.x ?? 0}px`;
       canvas.style.top = `${at?.y ?? 0}px`;
-      const dpr = window.devicePixelRatio || 1;
-      const w = Math.max(1, Math.round(v.widthPx * dpr));
-      const h = Math.max(1, Math.round(v.heightPx * dpr));
-      if (canvas.width !== w || canvas.height !== h) {
-        canvas.width = w;
-        canvas.height = h;
-        canvas.style.width = `${v.widthPx}px`;
-        canvas.style.height = `${v.heightPx}px`;
-      }
+      const { w, h, dpr } = fitCanvas(canvas, v.widthPx, v.heightPx);
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.clearRect(0, 0, w, h);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       painter.draw(ctx, v);
+      lastDrawMs = performance.now();
     }
 
     override onRemove(): void {
@@ -82,12 +82,22 @@ export function createGoogleTrafficOverlay(
 
   const overlay = new TrafficOverlay();
   overlay.setMap(map);
+  // A new snapshot is drawn only when it changes the picture; Google calls draw() on view changes.
+  const redraw = (): void => {
+    if (!painter.changedSinceDraw(viewport(), performance.now() - lastDrawMs)) return;
+    if (frameSlot.take('traffic')) overlay.draw();
+    else if (!redrawFrame)
+      redrawFrame = requestAnimationFrame(() => {
+        redrawFrame = 0;
+        redraw();
+      });
+  };
   return {
     viewport,
-    // A new snapshot is drawn only when it changes the picture; Google calls draw() on view changes.
-    redraw: () => {
-      if (painter.changedSinceDraw(viewport())) overlay.draw();
+    redraw,
+    destroy: () => {
+      if (redrawFrame) cancelAnimationFrame(redrawFrame);
+      overlay.setMap(null);
     },
-    destroy: () => overlay.setMap(null),
   };
 }

@@ -16,6 +16,7 @@
 import L from 'leaflet';
 
 import { frameSlot } from '../../frame/frameSlot';
+import { fitCanvas } from '../fitCanvas';
 import type { TrafficPainter } from '../traffic/trafficPainter';
 import type { MapViewport } from '../traffic/webMercator';
 
@@ -84,15 +85,7 @@ export class TrafficCanvasLayer {
     const ctx = this.ctx;
     if (!ctx) return;
     const v = this.viewport();
-    const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(v.widthPx * dpr));
-    const h = Math.max(1, Math.round(v.heightPx * dpr));
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-      this.canvas.style.width = `${v.widthPx}px`;
-      this.canvas.style.height = `${v.heightPx}px`;
-    }
+    const { w, h, dpr } = fitCanvas(this.canvas, v.widthPx, v.heightPx);
     L.DomUtil.setPosition(this.canvas, this.map.containerPointToLayerPoint([0, 0]));
     const events = this.drawEventLayer(v, w, h, dpr);
     ctx.setTransform(1, 0, 0, 1, 0, 0);

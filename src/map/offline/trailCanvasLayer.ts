@@ -20,6 +20,7 @@
  */
 import L from 'leaflet';
 
+import { fitCanvas } from '../fitCanvas';
 import type { TrailPath } from '../trail';
 import { mercatorY, worldSizePx } from '../traffic/webMercator';
 
@@ -106,15 +107,7 @@ export class TrailCanvasLayer {
     const ctx = this.ctx;
     if (!ctx) return;
     const size = this.map.getSize();
-    const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(size.x * dpr));
-    const h = Math.max(1, Math.round(size.y * dpr));
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-      this.canvas.style.width = `${size.x}px`;
-      this.canvas.style.height = `${size.y}px`;
-    }
+    const { w, h, dpr } = fitCanvas(this.canvas, size.x, size.y);
     const topLeft = this.map.containerPointToLayerPoint([0, 0]);
     L.DomUtil.setPosition(this.canvas, topLeft);
     const origin = this.map.getPixelOrigin();
