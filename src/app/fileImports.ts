@@ -9,6 +9,7 @@ import { gpxRoute, type GpxRoute, type XmlDocument } from '../io/import/gpxRoute
 import { MAX_IMPORT_FILE_BYTES, MIN_TRACK_SPACING_M } from '../io/import/importLimits';
 import { ScenarioError, validateScenario, type Scenario, type ScenarioShip } from '../io/scenario';
 import { fileSizeIssue } from '../io/scenarioFileCheck';
+import { sToMin } from '../sim/units';
 
 async function readText(file: Blob): Promise<string> {
   const tooBig = fileSizeIssue(file.size, MAX_IMPORT_FILE_BYTES);
@@ -88,7 +89,7 @@ export async function importAisTraffic(
     d.loaded(s);
     const t0 = new Date(imp.startUtcMs).toISOString().replace('.000Z', 'Z');
     d.notify(
-      `${file.name}: ${ships.length} vessel(s) replay their AIS tracks from ${t0} (t = 0) for ${(spanS / 60).toFixed(1)} min; ${skippedSummary(imp)}${notes.length ? `; ${notes.join('; ')}` : ''}. Press Start.`,
+      `${file.name}: ${ships.length} vessel(s) replay their AIS tracks from ${t0} (t = 0) for ${sToMin(spanS).toFixed(1)} min; ${skippedSummary(imp)}${notes.length ? `; ${notes.join('; ')}` : ''}. Press Start.`,
       imp.rowsUsed < imp.rowsRead ? 'error' : 'info',
     );
   } catch (e) {

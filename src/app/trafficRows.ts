@@ -10,7 +10,7 @@
  */
 import type { ShipColumns } from '../map/traffic/shipColumns';
 import type { ShipKinematics } from '../sim/traffic/kinematics';
-import { degToRad, knToMps, METRES_PER_NAUTICAL_MILE } from '../sim/units';
+import { degToRad, knToMps, metresToNm, sToMin } from '../sim/units';
 
 export type TrafficRole = 'own' | 'traffic';
 
@@ -89,8 +89,8 @@ export function buildTrafficRows(
     out.latDeg[i] = cols.latDeg[i];
     out.lngDeg[i] = cols.lngDeg[i];
     const has = nearest !== null && index < nearest.nearestCpaM.length;
-    out.cpaNm[i] = has ? nearest.nearestCpaM[index] / METRES_PER_NAUTICAL_MILE : NaN;
-    out.tcpaMin[i] = has ? nearest.nearestTcpaS[index] / 60 : NaN;
+    out.cpaNm[i] = has ? metresToNm(nearest.nearestCpaM[index]) : NaN;
+    out.tcpaMin[i] = has ? sToMin(nearest.nearestTcpaS[index]) : NaN;
   }
   out.count = n;
   return out;

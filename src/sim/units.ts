@@ -8,6 +8,7 @@ export const METRES_PER_NAUTICAL_MILE = 1852;
 const MPS_PER_KNOT = METRES_PER_NAUTICAL_MILE / 3600;
 const RAD_PER_DEG = Math.PI / 180;
 const SECONDS_PER_MINUTE = 60;
+const MINUTES_PER_HOUR = 60;
 const TWO_PI = 2 * Math.PI;
 
 export const knToMps = (speedKn: number): number => speedKn * MPS_PER_KNOT;
@@ -21,6 +22,8 @@ export const degPerSToDegPerMin = (rotDegPerS: number): number => rotDegPerS * S
 export const revPerSToRpm = (revPerS: number): number => revPerS * SECONDS_PER_MINUTE;
 /** A time in seconds → minutes (TCPA, a glyph's look-ahead as shown). */
 export const sToMin = (s: number): number => s / SECONDS_PER_MINUTE;
+/** A time in minutes → hours (knots × hours = nautical miles run). */
+export const minToH = (min: number): number => min / MINUTES_PER_HOUR;
 /** Speed in knots → km/h (NMEA VTG's second speed field): 1 kn = 1.852 km/h exactly. */
 export const knToKmh = (speedKn: number): number => speedKn * (METRES_PER_NAUTICAL_MILE / 1000);
 

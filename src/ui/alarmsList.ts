@@ -10,6 +10,7 @@
 import type { AlarmEvent } from '../app/alarms';
 import type { AlarmsView } from '../app/trafficPanels';
 import { frameSlot } from '../frame/frameSlot';
+import { metresToNm, sToMin } from '../sim/units';
 
 export const MAX_LISTED = 200;
 /** Shortest time between two insertions into the list, ms. */
@@ -43,7 +44,7 @@ export function describeAlarm(e: AlarmEvent): string {
   const ships = e.other ? `${e.ship} / ${e.other}` : e.ship;
   const cpa =
     e.cpaM !== undefined && e.tcpaS !== undefined
-      ? `: CPA ${(e.cpaM / 1852).toFixed(2)} NM in ${(e.tcpaS / 60).toFixed(1)} min`
+      ? `: CPA ${metresToNm(e.cpaM).toFixed(2)} NM in ${sToMin(e.tcpaS).toFixed(1)} min`
       : '';
   const colreg = e.encounter ? ` (${e.encounter.replace(/-/g, ' ')})` : '';
   return `${formatSimTime(e.tS)} ${KIND_TEXT[e.kind]}${colreg} — ${ships}${cpa}`;

@@ -9,10 +9,8 @@
  * Screen frame: x right (east), y down (south). A point (forward f, starboard s) in metres at
  * heading ψ is east = f·sinψ + s·cosψ, north = f·cosψ − s·sinψ.
  */
-import { degToRad } from '../../sim/units';
+import { degToRad, METRES_PER_NAUTICAL_MILE, minToH } from '../../sim/units';
 import { BOW_FRACTION, shouldDrawHull } from '../hull';
-
-const M_PER_NM = 1852;
 
 /** Minutes of run the speed vector shows (a common ARPA default). */
 export const VECTOR_MINUTES = 6;
@@ -58,7 +56,7 @@ export function symbolPx(out: Float64Array, cx: number, cy: number, headingDeg: 
 
 /** Length of the speed vector on screen, CSS px: distance run in VECTOR_MINUTES at `sogKn`. */
 export function vectorLengthPx(sogKn: number, metresPerPixel: number, minutes = VECTOR_MINUTES): number {
-  return (sogKn * M_PER_NM * (minutes / 60)) / metresPerPixel;
+  return (sogKn * METRES_PER_NAUTICAL_MILE * minToH(minutes)) / metresPerPixel;
 }
 
 /** Screen direction of a bearing (clockwise from north): [dx, dy] for a unit length. */

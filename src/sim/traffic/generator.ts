@@ -23,7 +23,7 @@ import { ParameterError } from '../validation';
 import { hullMeetsLand } from './grounding';
 import type { LandIndex } from './landIndex';
 import { Prng } from './prng';
-import { degToRad, radToDeg } from '../units';
+import { degToRad, knToMps, radToDeg } from '../units';
 import { DEFAULT_MAX_RUDDER_DEG } from '../rudder';
 
 export interface Range {
@@ -72,14 +72,12 @@ export interface TrafficSpec {
   readonly namePrefix?: string;
 }
 
-const KN = 1852 / 3600;
-
 /** Defaults for every optional field of TrafficSpec (the one place they live). */
 export const TRAFFIC_DEFAULTS = {
   model: 'nomoto' as const,
   lengthM: { min: 80, max: 300 },
   lengthToBreadth: { min: 5.5, max: 7.5 },
-  speedMps: { min: 8 * KN, max: 16 * KN },
+  speedMps: { min: knToMps(8), max: knToMps(16) },
   // merchant ships, Nomoto first order: K′ ≈ 1.5–3, T′ ≈ 1.5–4 (e.g. Clarke 2003's regressions)
   kPrime: { min: 1.5, max: 2.5 },
   tPrime: { min: 1.5, max: 3.0 },
@@ -313,7 +311,7 @@ function validate(s: TrafficSpec): void {
     throw new ParameterError('count', 'must be a whole number ≥ 1', s.count);
   checkRange('lengthM', s.lengthM, 1, 600);
   checkRange('lengthToBreadth', s.lengthToBreadth, 2, 20);
-  checkRange('speedMps', s.speedMps, 0.01, 60 * KN);
+  checkRange('speedMps', s.speedMps, 0.01, knToMps(60));
   checkRange('kPrime', s.kPrime, 0.01, 20);
   checkRange('tPrime', s.tPrime, 0.01, 100);
   const r = s.region;

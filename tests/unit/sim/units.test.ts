@@ -5,6 +5,8 @@ import {
   degToRad,
   knToKmh,
   knToMps,
+  metresToNm,
+  minToH,
   mpsToKn,
   radToDeg,
   revPerSToRpm,
@@ -44,6 +46,15 @@ describe('units', () => {
     expect(knToKmh(1)).toBe(1.852);
     fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(sToMin(x), x / 60)));
     fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(knToKmh(x), x * 1.852)));
+  });
+
+  it('gives minutes in hours, metres in nautical miles and knots in m/s, to the bit as the call sites had them', () => {
+    // 6 min is a tenth of an hour; 926 m is half a nautical mile
+    expect(minToH(6)).toBe(0.1);
+    expect(metresToNm(926)).toBe(0.5);
+    fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(minToH(x), x / 60)));
+    fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(metresToNm(x), x / 1852)));
+    fc.assert(fc.property(fc.double({ noNaN: true }), (x) => Object.is(knToMps(x), x * (1852 / 3600))));
   });
 
   it('wraps degrees into [0,360) and (−180,180]', () => {
