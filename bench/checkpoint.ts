@@ -16,59 +16,14 @@ import {
   encodeCheckpoint,
   restoreCheckpoint,
 } from '../src/sim/worldCheckpoint';
+import { drivenVlccFile, trafficFleetFile } from '../tests/scenarioFiles';
 import { bestCpuSecondsPerCall, type BenchRow } from './harness';
 
-function driven(hours: number): Scenario {
-  return validateScenario({
-    version: 1,
-    name: 'driven',
-    dtS: 0.05,
-    durationS: hours * 3600,
-    ships: [
-      {
-        name: 'VLCC',
-        model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-        lengthM: 320,
-        breadthM: 58,
-        speedKn: 15.5,
-        rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-        start: { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 },
-        rudderCommands: Array.from({ length: hours * 3 }, (_, k) => ({
-          atS: k * 1200 + 7.5,
-          deg: k % 2 ? -10 : 15,
-        })),
-      },
-    ],
-  });
-}
+/** `hours` of one driven VLCC (a rudder command every 20 simulated minutes). */
+const driven = (hours: number): Scenario => validateScenario(drivenVlccFile(hours, 'driven'));
 
 /** An own ship and `count` generated traffic ships, each on a route autopilot. */
-function traffic(count: number): Scenario {
-  return validateScenario({
-    version: 1,
-    name: 'traffic',
-    dtS: 0.05,
-    ships: [
-      {
-        name: 'Own ship',
-        model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-        lengthM: 320,
-        breadthM: 58,
-        speedKn: 15.5,
-        rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-        start: { latDeg: 1.5, lngDeg: 104.4, headingDeg: 90 },
-        rudderCommands: [],
-      },
-    ],
-    traffic: {
-      seed: 1,
-      count,
-      lane: { from: { latDeg: 1.5, lngDeg: 104.5 }, to: { latDeg: 1.9, lngDeg: 106 }, widthM: 30000 },
-      speedKn: { min: 8, max: 16 },
-      lengthM: { min: 80, max: 300 },
-    },
-  });
-}
+const traffic = (count: number): Scenario => validateScenario(trafficFleetFile(count));
 
 export function benchCheckpoint(): BenchRow[] {
   const rows: BenchRow[] = [];

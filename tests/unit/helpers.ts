@@ -88,3 +88,25 @@ export function manualAnimationFrames(): { frame: (ms: number) => void; pending:
   });
   return { frame: (ms) => pending!(ms), pending: () => pending !== null };
 }
+
+/**
+ * A localStorage stand-in (Node has none), in memory; a value longer than `limitChars` is refused
+ * as a full store refuses it (QuotaExceededError).
+ */
+export function memoryStorage(limitChars = Infinity): Storage {
+  const m = new Map<string, string>();
+  return {
+    get length() {
+      return m.size;
+    },
+    clear: () => m.clear(),
+    getItem: (k) => m.get(k) ?? null,
+    key: (i) => [...m.keys()][i] ?? null,
+    removeItem: (k) => void m.delete(k),
+    setItem: (k, v) => {
+      const text = String(v);
+      if (text.length > limitChars) throw new Error('QuotaExceededError');
+      m.set(k, text);
+    },
+  };
+}

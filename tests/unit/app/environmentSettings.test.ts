@@ -7,6 +7,7 @@ import {
   textsFromEnvironment,
 } from '../../../src/app/environmentSettings';
 import { ScenarioError, validateScenario } from '../../../src/io/scenario';
+import { memoryStorage } from '../helpers';
 
 const texts = (t: Partial<typeof EMPTY_ENVIRONMENT_TEXTS>) => ({ ...EMPTY_ENVIRONMENT_TEXTS, ...t });
 
@@ -123,21 +124,6 @@ describe('environment settings (the page panel) = the file schema', () => {
     expect(s.value).toEqual({ current: { setDeg: 45, driftKn: 2 } });
   });
 });
-
-/** A localStorage stand-in (Node has none): the Storage methods the page uses. */
-function memoryStorage(): Storage {
-  const m = new Map<string, string>();
-  return {
-    get length() {
-      return m.size;
-    },
-    clear: () => m.clear(),
-    getItem: (k) => m.get(k) ?? null,
-    key: (i) => [...m.keys()][i] ?? null,
-    removeItem: (k) => void m.delete(k),
-    setItem: (k, v) => void m.set(k, String(v)),
-  };
-}
 
 describe('the environment across a reload', () => {
   it('an environment applied with no run comes back on the next page; cleared, it stays cleared', () => {

@@ -4,16 +4,8 @@ import { buildWorld } from '../../../src/io/scenario';
 import { appendSample, emptyTrack, type MutableTrack } from '../../../src/sim/trials/index';
 import { recordingScenario } from './recordingScenario';
 
-const COLUMNS = [
-  'tS',
-  'northM',
-  'eastM',
-  'headingRad',
-  'speedMps',
-  'rudderRad',
-  'rotRadPerS',
-  'driftRad',
-] as const;
+/** The trial track's own columns (not a copy of the recording's list). */
+const COLUMNS = Object.keys(emptyTrack()) as (keyof MutableTrack)[];
 const bits = (t: MutableTrack) =>
   COLUMNS.map((k) => Buffer.from(new Float64Array(t[k]).buffer).toString('hex'));
 

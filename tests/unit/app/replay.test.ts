@@ -1,18 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { lastCommandS, replaySource } from '../../../src/app/replay';
 import { validateScenario, type Scenario } from '../../../src/io/scenario';
+import { vlccFileShip } from '../../scenarioFiles';
 
-const ship = (rudderAtS: number[], engineAtS: number[] = []) => ({
-  name: 'Trial ship',
-  model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-  lengthM: 320,
-  breadthM: 58,
-  speedKn: 15.5,
-  rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-  start: { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 },
-  rudderCommands: rudderAtS.map((atS) => ({ atS, deg: 10 })),
-  ...(engineAtS.length ? { engineCommands: engineAtS.map((atS) => ({ atS, order: 'stop' })) } : {}),
-});
+const ship = (rudderAtS: number[], engineAtS: number[] = []) =>
+  vlccFileShip({
+    name: 'Trial ship',
+    rudderCommands: rudderAtS.map((atS) => ({ atS, deg: 10 })),
+    ...(engineAtS.length ? { engineCommands: engineAtS.map((atS) => ({ atS, order: 'stop' })) } : {}),
+  });
 
 const file = (ships: object[]): Scenario =>
   validateScenario({ version: 1, name: 'replay', dtS: 0.05, ships });

@@ -10,28 +10,21 @@ import {
 import { buildWorld, validateScenario } from '../../../src/io/scenario';
 import type { World } from '../../../src/sim/world';
 import { captureCheckpoint, encodeCheckpoint } from '../../../src/sim/worldCheckpoint';
+import { KVLCC2_SHIP, NOMOTO_SHIP, WIND_AND_CURRENT } from './recordingScenario';
 
 const END_S = 1200;
 const EVERY_S = 60;
 
+/** recording.test's two ships with other commands; the KVLCC2 on a heading autopilot. */
 const scenario = validateScenario({
   version: 1,
   name: 'replay index',
   dtS: 0.05,
   durationS: END_S,
-  environment: {
-    wind: { fromDeg: 250, speedKn: 20, gustKn: 6, seed: 3 },
-    current: { setDeg: 45, driftKn: 1 },
-  },
+  environment: WIND_AND_CURRENT,
   ships: [
     {
-      name: 'Nomoto',
-      model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-      lengthM: 320,
-      breadthM: 58,
-      speedKn: 15.5,
-      rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-      start: { latDeg: 1.2, lngDeg: 103.7, headingDeg: 80 },
+      ...NOMOTO_SHIP,
       rudderCommands: [
         { atS: 0, deg: 20 },
         { atS: 137.3, deg: -15 },
@@ -40,13 +33,7 @@ const scenario = validateScenario({
       engineCommands: [{ atS: 400, order: 'slow_ahead' }],
     },
     {
-      name: 'KVLCC2',
-      model: { type: 'mmg', preset: 'KVLCC2' },
-      lengthM: 320,
-      breadthM: 58,
-      speedKn: 15.5,
-      rudder: { rateDegPerS: 2.32, maxDeg: 35 },
-      start: { latDeg: 1.21, lngDeg: 103.7, headingDeg: 0 },
+      ...KVLCC2_SHIP,
       engineCommands: [{ atS: 700, order: 'half_ahead' }],
       autopilot: { mode: 'heading', headingDeg: 120 },
     },

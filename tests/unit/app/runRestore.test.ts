@@ -15,6 +15,8 @@ import { degToRad } from '../../../src/sim/units';
 import type { World } from '../../../src/sim/world';
 import type { PackedCheckpoint } from '../../../src/sim/packedCheckpoint';
 import { captureCheckpoint, encodeCheckpoint } from '../../../src/sim/worldCheckpoint';
+import { memoryStorage } from '../helpers';
+import { vlccFileShip } from '../../scenarioFiles';
 
 /** A file with commands before and after the reload point (t = 200 s). */
 const own = validateScenario({
@@ -22,19 +24,12 @@ const own = validateScenario({
   name: 'restore',
   dtS: 0.05,
   ships: [
-    {
-      name: 'Own ship',
-      model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-      lengthM: 320,
-      breadthM: 58,
-      speedKn: 15.5,
-      rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-      start: { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 },
+    vlccFileShip({
       rudderCommands: [
         { atS: 0, deg: 10 },
         { atS: 250, deg: -25 },
       ],
-    },
+    }),
   ],
 });
 
@@ -45,23 +40,6 @@ function drive(w: World, step: number): void {
     if (w.stepCount === 3000) w.setRudderCommand(0, degToRad(20));
     w.step();
   }
-}
-
-function memoryStorage(limitChars = Infinity): Storage {
-  const m = new Map<string, string>();
-  return {
-    get length() {
-      return m.size;
-    },
-    clear: () => m.clear(),
-    getItem: (k) => m.get(k) ?? null,
-    key: (i) => [...m.keys()][i] ?? null,
-    removeItem: (k) => void m.delete(k),
-    setItem: (k, v) => {
-      if (v.length > limitChars) throw new Error('QuotaExceededError');
-      m.set(k, v);
-    },
-  };
 }
 
 describe('restoring the page run from a checkpoint', () => {

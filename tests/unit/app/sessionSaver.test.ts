@@ -5,38 +5,15 @@ import { loadSession } from '../../../src/app/session';
 import { SessionSaver, type SessionRun } from '../../../src/app/sessionSaver';
 import { buildWorld, recordedScenario, validateScenario } from '../../../src/io/scenario';
 import type { World } from '../../../src/sim/world';
+import { memoryStorage } from '../helpers';
+import { vlccFileShip } from '../../scenarioFiles';
 
 const own = validateScenario({
   version: 1,
   name: 'saver',
   dtS: 0.05,
-  ships: [
-    {
-      name: 'Own ship',
-      model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-      lengthM: 320,
-      breadthM: 58,
-      speedKn: 15.5,
-      rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-      start: { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 },
-      rudderCommands: [{ atS: 0, deg: 10 }],
-    },
-  ],
+  ships: [vlccFileShip({ rudderCommands: [{ atS: 0, deg: 10 }] })],
 });
-
-function memoryStorage(): Storage {
-  const m = new Map<string, string>();
-  return {
-    get length() {
-      return m.size;
-    },
-    clear: () => m.clear(),
-    getItem: (k) => m.get(k) ?? null,
-    key: (i) => [...m.keys()][i] ?? null,
-    removeItem: (k) => void m.delete(k),
-    setItem: (k, v) => void m.set(k, v),
-  };
-}
 
 /** An in-memory RunStore; `fail` makes its writes fail as a full IndexedDB does. */
 function memoryStore(fail = false) {

@@ -10,35 +10,16 @@ import {
 } from '../../../src/sim/packedCheckpoint';
 import { captureCheckpoint, encodeCheckpoint, restoreCheckpoint } from '../../../src/sim/worldCheckpoint';
 import type { World } from '../../../src/sim/world';
+import { trafficFleetFile } from '../../scenarioFiles';
 
-/** An own ship and `count` generated traffic ships, each on a route pilot. */
-function traffic(count: number): Scenario {
-  return validateScenario({
-    version: 1,
-    name: 'traffic',
-    dtS: 0.05,
-    ships: [
-      {
-        name: 'Own ship',
-        model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-        lengthM: 320,
-        breadthM: 58,
-        speedKn: 15.5,
-        rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-        start: { latDeg: 1.5, lngDeg: 104.4, headingDeg: 90 },
-        rudderCommands: [{ atS: 2, deg: 10 }],
-        engineCommands: [{ atS: 3, order: 'half_ahead' }],
-      },
-    ],
-    traffic: {
-      seed: 1,
-      count,
-      lane: { from: { latDeg: 1.5, lngDeg: 104.5 }, to: { latDeg: 1.9, lngDeg: 106 }, widthM: 30000 },
-      speedKn: { min: 8, max: 16 },
-      lengthM: { min: 80, max: 300 },
-    },
-  });
-}
+/** An own ship (a rudder and an engine command) and `count` generated traffic ships, each on a route pilot. */
+const traffic = (count: number): Scenario =>
+  validateScenario(
+    trafficFleetFile(count, {
+      rudderCommands: [{ atS: 2, deg: 10 }],
+      engineCommands: [{ atS: 3, order: 'half_ahead' }],
+    }),
+  );
 
 const bits = (w: World) => encodeCheckpoint(captureCheckpoint(w));
 
