@@ -6,12 +6,13 @@
  * refused naming it, with nothing changed; a map click on land says so and moves nothing.
  */
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test } from '@playwright/test';
 import { field, openApp, snapshot } from './page-helpers';
 import { setView, toPixel, waitForLand } from './map-helpers';
+import { holdCoastline, landState } from './support/coastline';
+import { loadScenario, writeScenario } from './support/scenarioFile';
 
 const ship = (name: string, latDeg: number, lngDeg: number, headingDeg: number, role = 'own') => ({
   name,
@@ -33,19 +34,9 @@ const TO_THE_BEACH = {
   ships: [ship('Beacher', 52.37, 4.5, 90), ship('Offing', 52.3, 4.3, 270, 'traffic')],
 };
 
-async function loadFile(page: Page, scenario: object, name: string): Promise<void> {
-  await page.locator('input[type=file]').setInputFiles({
-    name,
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify(scenario)),
-  });
-}
-
 /** The CLI's grounding events of `scenario` (t_s, ship) over `durationS`. */
 function cliGroundings(scenario: object, durationS: number): { tS: number; ship: string }[] {
-  const dir = mkdtempSync(join(tmpdir(), 'mts-ground-'));
-  const file = join(dir, 's.json');
-  writeFileSync(file, JSON.stringify(scenario));
+  const { dir, file } = writeScenario(scenario, 'mts-ground-');
   const events = join(dir, 'events.csv');
   execFileSync(
     'npx',
@@ -84,11 +75,11 @@ test('a ship sailing onto the coast grounds on the page when the CLI says, and P
 
   await openApp(page);
   const alarms = page.getByRole('region', { name: 'Alarms', exact: true });
-  await loadFile(page, TO_THE_BEACH, 'beach.json');
+  await loadScenario(page, TO_THE_BEACH, 'beach.json');
   await expect(page.locator('#notice')).toContainText('2 ship(s)');
   await alarms.getByLabel('Pause on alarm').check();
   // the coastline index is built in the worker, off the main thread
-  await expect.poll(() => page.evaluate(() => window.__mtsTraffic?.encounterStats().land)).toBe('ready');
+  await expect.poll(() => landState(page)).toBe('ready');
   await page.getByRole('button', { name: 'Start' }).click();
   await page.getByLabel('Time acceleration').selectOption('10');
 
@@ -123,15 +114,13 @@ test('a file with a ship starting on land is refused naming it, nothing changed;
   const lng0 = await field(page, 'Longitude (°)').inputValue();
   // The coastline index is ready: the file is refused before anything changes (the late path, a
   // load before the index, is the next tests' and load-before-coastline.spec.ts's).
-  await expect
-    .poll(() => page.evaluate(() => window.__mtsTraffic?.encounterStats().land), { timeout: 60_000 })
-    .toBe('ready');
+  await expect.poll(() => landState(page), { timeout: 60_000 }).toBe('ready');
   const onLand = {
     ...TO_THE_BEACH,
     name: 'One in the dunes',
     ships: [...TO_THE_BEACH.ships, ship('Dune', 52.37, 4.6, 0, 'traffic')],
   };
-  await loadFile(page, onLand, 'dunes.json');
+  await loadScenario(page, onLand, 'dunes.json');
   const banner = page.locator('#error-banner');
   await expect(banner).toContainText('dunes.json was not loaded', { timeout: 30_000 });
   await expect(banner).toContainText('ships[2] ("Dune"): starts on land at 52.37000°, 4.60000°');
@@ -141,7 +130,7 @@ test('a file with a ship starting on land is refused naming it, nothing changed;
   expect(await page.evaluate(() => window.__mts.map().trafficStats().drawn)).toBe(0);
 
   // The same file without the ship in the dunes loads.
-  await loadFile(page, TO_THE_BEACH, 'beach.json');
+  await loadScenario(page, TO_THE_BEACH, 'beach.json');
   await expect(page.locator('#notice')).toContainText('2 ship(s)');
   const lat1 = await field(page, 'Latitude (°)').inputValue();
   const lng1 = await field(page, 'Longitude (°)').inputValue();
@@ -176,7 +165,7 @@ test("the file's encounters thresholds are the page's: tcpaAlarmS 300 raises the
     ships: [ship('Own ship', 15.0, 88.0, 90), ship('Meeter', 15.0045, 88.0 + 2 * east, 270, 'traffic')],
   };
   await openApp(page);
-  await loadFile(page, file, 'short-tcpa.json');
+  await loadScenario(page, file, 'short-tcpa.json');
   await expect(page.locator('#notice')).toContainText('2 ship(s)');
   await page.getByRole('button', { name: 'Start' }).click();
   await page.getByLabel('Time acceleration').selectOption('10');
@@ -192,20 +181,6 @@ test("the file's encounters thresholds are the page's: tcpaAlarmS 300 raises the
   expect(tcpaMin).toBeGreaterThan(4.5);
 });
 
-/**
- * Holds the land-10m coastline (the encounter worker's index) until `release` is called: the
- * index stays 'loading' meanwhile, as on a slow or loaded machine.
- */
-async function holdCoastline(page: Page): Promise<() => void> {
-  let release = () => {};
-  const held = new Promise<void>((r) => (release = r));
-  await page.context().route('**/land-10m*.json', async (route) => {
-    await held;
-    await route.continue();
-  });
-  return release;
-}
-
 test('a load never waits for the coastline index: it applies at once, and is undone naming the ship when the index finds a start on land', async ({
   page,
 }) => {
@@ -218,12 +193,12 @@ test('a load never waits for the coastline index: it applies at once, and is und
     name: 'One in the dunes',
     ships: [...TO_THE_BEACH.ships, ship('Dune', 52.37, 4.6, 0, 'traffic')],
   };
-  await loadFile(page, dunes, 'dunes.json');
+  await loadScenario(page, dunes, 'dunes.json');
   // loaded at once, the index still being built
   await expect(page.locator('#notice')).toContainText('Loaded "One in the dunes": 3 ship(s)', {
     timeout: 5_000,
   });
-  expect(await page.evaluate(() => window.__mtsTraffic?.encounterStats().land)).toBe('loading');
+  expect(await landState(page)).toBe('loading');
   expect(await field(page, 'Latitude (°)').inputValue()).toBe('52.37');
   release();
   const banner = page.locator('#error-banner');
@@ -253,7 +228,7 @@ test('a map click moves the start at once, before the coastline index is ready; 
   await expect
     .poll(async () => Number(await field(page, 'Longitude (°)').inputValue()), { timeout: 2_000 })
     .toBeCloseTo(4.56, 2);
-  expect(await page.evaluate(() => window.__mtsTraffic?.encounterStats().land)).toBe('loading');
+  expect(await landState(page)).toBe('loading');
   release();
   const banner = page.locator('#error-banner');
   await expect(banner).toContainText('is on land: "Own ship" cannot start there', { timeout: 60_000 });
@@ -274,12 +249,12 @@ test('the encounter worker dying loses nothing: pending land checks answer, a no
     }),
   );
   await openApp(page);
-  await loadFile(page, TO_THE_BEACH, 'beach.json');
+  await loadScenario(page, TO_THE_BEACH, 'beach.json');
   // the load's land question killed the worker: the load went on all the same, saying so
   await expect(page.locator('#notice')).toContainText('2 ship(s)');
   await expect(page.locator('#notice')).toContainText('Starts on land were not checked');
   await expect(page.locator('#error-banner')).toContainText("The encounter monitor's worker stopped");
-  expect(await page.evaluate(() => window.__mtsTraffic?.encounterStats().land)).toBe('failed');
+  expect(await landState(page)).toBe('failed');
   // checks go on (main-thread fallback) while the run goes
   await page.getByRole('button', { name: 'Start' }).click();
   await expect
@@ -287,7 +262,7 @@ test('the encounter worker dying loses nothing: pending land checks answer, a no
     .toBeGreaterThan(2);
   // a later load is not held up by the dead worker
   await page.getByRole('button', { name: 'Pause' }).click();
-  await loadFile(page, { ...TO_THE_BEACH, name: 'Again' }, 'again.json');
+  await loadScenario(page, { ...TO_THE_BEACH, name: 'Again' }, 'again.json');
   await expect(page.locator('#notice')).toContainText('Loaded "Again"');
   await expect(page.locator('#notice')).toContainText('Starts on land were not checked');
 });
@@ -310,9 +285,7 @@ test("generated traffic near the coast is the CLI's: same seed, same ships on wa
     },
     ships: [ship('Own', 52.37, 4.4, 0)],
   };
-  const dir = mkdtempSync(join(tmpdir(), 'mts-gen-'));
-  const file = join(dir, 's.json');
-  writeFileSync(file, JSON.stringify(alongTheCoast));
+  const { dir, file } = writeScenario(alongTheCoast, 'mts-gen-');
   const cliCsv = join(dir, 't.csv');
   execFileSync('npx', ['tsx', 'src/cli/simulate.ts', file, '--out', cliCsv, '--duration', '1'], {
     encoding: 'utf8',
@@ -322,8 +295,8 @@ test("generated traffic near the coast is the CLI's: same seed, same ships on wa
   expect(cli).toHaveLength(41);
 
   await openApp(page);
-  await expect.poll(() => page.evaluate(() => window.__mtsTraffic?.encounterStats().land)).toBe('ready');
-  await loadFile(page, alongTheCoast, 'coast.json');
+  await expect.poll(() => landState(page)).toBe('ready');
+  await loadScenario(page, alongTheCoast, 'coast.json');
   await expect(page.locator('#notice')).toContainText('Loaded "Along the Dutch coast"');
   await page.getByRole('button', { name: 'Start' }).click();
   await page.getByRole('button', { name: 'Pause' }).click();

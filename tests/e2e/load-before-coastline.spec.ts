@@ -6,11 +6,12 @@
  * whether the index comes before Start or after it.
  */
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { field, openApp } from './page-helpers';
+import { holdCoastline, landState } from './support/coastline';
+import { loadScenario, writeScenario } from './support/scenarioFile';
 
 const example = JSON.parse(readFileSync('examples/vlcc-35-turn.json', 'utf8'));
 const own = { ...example.ships[0], name: 'Own' }; // 22.2°N 91.8°E: water
@@ -26,12 +27,12 @@ const twoShips = (name: string, dLngDeg: number, ownLatDeg = own.start.latDeg) =
 // its own ship a little north of the form's default start (22.2°N), so an undo shows in the form
 const ON_LAND = twoShips('Second ship on land', 0.02, 22.22);
 const ON_WATER = twoShips('Both on water', -0.02);
+/** What the CLI and the page say of ON_LAND's second ship. */
+const OTHER_ON_LAND = 'ships[1] ("Other"): starts on land at 22.20000°, 91.82000°';
 
 /** The CLI's verdict on `scenario`: its exit code and stderr. */
 function cli(scenario: object): { code: number; stderr: string } {
-  const dir = mkdtempSync(join(tmpdir(), 'mts-late-'));
-  const file = join(dir, 's.json');
-  writeFileSync(file, JSON.stringify({ ...scenario, durationS: 1 }));
+  const { dir, file } = writeScenario({ ...scenario, durationS: 1 }, 'mts-late-');
   try {
     execFileSync('npx', ['tsx', 'src/cli/simulate.ts', file, '--out', join(dir, 't.csv')], {
       encoding: 'utf8',
@@ -44,26 +45,30 @@ function cli(scenario: object): { code: number; stderr: string } {
   }
 }
 
-/** Holds the land-10m coastline (the encounter worker's index) until the returned function is called. */
-async function holdCoastline(page: Page): Promise<() => void> {
-  let release = () => {};
-  const held = new Promise<void>((r) => (release = r));
-  await page.context().route('**/land-10m*.json', async (route) => {
-    await held;
-    await route.continue();
-  });
+/** Opens the app with the coastline held back (the land index 'loading'); returns its release. */
+async function openHeld(page: Page, timeoutMs = 90_000): Promise<() => void> {
+  test.setTimeout(timeoutMs);
+  const release = await holdCoastline(page);
+  await openApp(page);
   return release;
 }
 
-async function load(page: Page, scenario: object, name: string): Promise<void> {
-  await page.locator('input[type=file]').setInputFiles({
-    name,
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify(scenario)),
-  });
+/** Loads ON_LAND (applied at once, the index still loading). */
+async function loadOnLand(page: Page): Promise<void> {
+  await loadScenario(page, ON_LAND, 'land.json');
+  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
 }
 
-const landState = (page: Page) => page.evaluate(() => window.__mtsTraffic?.encounterStats().land);
+/** Generates 200 ships with seed 1 in the form's default area. */
+async function generateTraffic(page: Page): Promise<void> {
+  await page.locator('summary', { hasText: 'Generate traffic' }).click();
+  const gen = page.locator('.generate-form');
+  await gen.getByLabel('Seed').fill('1');
+  await gen.getByLabel('Ships').fill('200');
+  await gen.getByRole('button', { name: 'Generate traffic' }).click();
+  await expect(page.locator('#notice')).toContainText('Generated 200 ships (seed 1). Press Start.');
+}
+
 const shipNames = (page: Page) =>
   page.evaluate(() => window.__mts.snapshot()?.ships.map((s) => s.name) ?? null);
 const start = (page: Page) => page.getByRole('button', { name: 'Start', exact: true }).click();
@@ -71,23 +76,20 @@ const start = (page: Page) => page.getByRole('button', { name: 'Start', exact: t
 test('the fixtures: the CLI refuses the second ship on land and accepts it on water', () => {
   const refused = cli(ON_LAND);
   expect(refused.code).toBe(2);
-  expect(refused.stderr).toContain('ships[1] ("Other"): starts on land at 22.20000°, 91.82000°');
+  expect(refused.stderr).toContain(OTHER_ON_LAND);
   expect(cli(ON_WATER)).toEqual({ code: 0, stderr: '' });
 });
 
 test('a file refused for land, loaded and started before the index is ready: the run is stopped and the load undone, the run it replaced one Undo away', async ({
   page,
 }) => {
-  test.setTimeout(90_000);
-  const release = await holdCoastline(page);
-  await openApp(page);
+  const release = await openHeld(page);
   const lat0 = await field(page, 'Latitude (°)').inputValue();
   expect(lat0).not.toBe('22.22');
   // a run of the form's own ship, then the file loaded over it (that run is kept for Undo)
   await start(page);
   await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 2);
-  await load(page, ON_LAND, 'land.json');
-  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  await loadOnLand(page);
   await expect(page.getByText('Load scenario: your run at t =')).toBeVisible();
   expect(await landState(page)).toBe('loading');
   // Start before the index: the file's two ships sail
@@ -95,12 +97,7 @@ test('a file refused for land, loaded and started before the index is ready: the
   await expect.poll(() => shipNames(page)).toEqual(['Own', 'Other']);
   release();
   const banner = page.locator('#error-banner');
-  await expect(banner).toContainText(
-    'land.json was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
-    {
-      timeout: 60_000,
-    },
-  );
+  await expect(banner).toContainText(`land.json was refused — ${OTHER_ON_LAND}`, { timeout: 60_000 });
   await expect(banner).toContainText(
     'Found once the coastline was ready: the run started from it is stopped; the page is back to before the load (Undo brings back the run it replaced).',
   );
@@ -118,11 +115,8 @@ test('a file refused for land, loaded and started before the index is ready: the
 test('a file refused for land, started and Reset before the index is ready: its run is not offered back by Undo', async ({
   page,
 }) => {
-  test.setTimeout(90_000);
-  const release = await holdCoastline(page);
-  await openApp(page);
-  await load(page, ON_LAND, 'land.json');
-  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  const release = await openHeld(page);
+  await loadOnLand(page);
   await start(page);
   await expect.poll(() => shipNames(page)).toEqual(['Own', 'Other']);
   await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 1);
@@ -131,10 +125,9 @@ test('a file refused for land, started and Reset before the index is ready: its 
   await expect(undoBar).toContainText('Reset: your run at t =');
   expect(await landState(page)).toBe('loading');
   release();
-  await expect(page.locator('#error-banner')).toContainText(
-    'land.json was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
-    { timeout: 60_000 },
-  );
+  await expect(page.locator('#error-banner')).toContainText(`land.json was refused — ${OTHER_ON_LAND}`, {
+    timeout: 60_000,
+  });
   await expect(page.locator('#error-banner')).toContainText('the page is back to before the load.');
   // the run of the refused file (a ship on land) is no longer one Undo away
   await expect(undoBar).toBeHidden();
@@ -145,11 +138,8 @@ test('a file refused for land, started and Reset before the index is ready: its 
 test('a file refused for land, started and the page reloaded before the index is ready: the restored run is checked and stopped', async ({
   page,
 }) => {
-  test.setTimeout(90_000);
-  const release = await holdCoastline(page);
-  await openApp(page);
-  await load(page, ON_LAND, 'land.json');
-  await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land": 2 ship(s)');
+  const release = await openHeld(page);
+  await loadOnLand(page);
   await start(page);
   // the page saves the run every 2 s (IndexedDB, or localStorage): wait for one saved after Start
   await page.waitForFunction(() => {
@@ -164,8 +154,10 @@ test('a file refused for land, started and the page reloaded before the index is
   expect(await landState(page)).toBe('loading');
   release();
   await expect(page.locator('#error-banner')).toContainText(
-    'Your restored run was refused — ships[1] ("Other"): starts on land at 22.20000°, 91.82000°',
-    { timeout: 60_000 },
+    `Your restored run was refused — ${OTHER_ON_LAND}`,
+    {
+      timeout: 60_000,
+    },
   );
   expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
 });
@@ -173,13 +165,11 @@ test('a file refused for land, started and the page reloaded before the index is
 test('two files refused for land, both before the index: the page goes back to before the first', async ({
   page,
 }) => {
-  test.setTimeout(90_000);
-  const release = await holdCoastline(page);
-  await openApp(page);
+  const release = await openHeld(page);
   const lat0 = await field(page, 'Latitude (°)').inputValue();
-  await load(page, ON_LAND, 'first.json');
+  await loadScenario(page, ON_LAND, 'first.json');
   await expect(page.locator('#notice')).toContainText('Loaded "Second ship on land"');
-  await load(page, twoShips('Also on land', 0.02, 22.21), 'second.json');
+  await loadScenario(page, twoShips('Also on land', 0.02, 22.21), 'second.json');
   await expect(page.locator('#notice')).toContainText('Loaded "Also on land"');
   expect(await field(page, 'Latitude (°)').inputValue()).toBe('22.21');
   expect(lat0).toBe('22.2'); // neither file's
@@ -200,10 +190,8 @@ for (const when of ['before Start', 'after Start'] as const)
   test(`a file the CLI accepts, loaded before the index is ready, runs all its ships (index ${when})`, async ({
     page,
   }) => {
-    test.setTimeout(90_000);
-    const release = await holdCoastline(page);
-    await openApp(page);
-    await load(page, ON_WATER, 'water.json');
+    const release = await openHeld(page);
+    await loadScenario(page, ON_WATER, 'water.json');
     await expect(page.locator('#notice')).toContainText('Loaded "Both on water": 2 ship(s)');
     expect(await landState(page)).toBe('loading');
     if (when === 'after Start') await start(page);
@@ -220,16 +208,9 @@ for (const when of ['before Start', 'after Start'] as const)
 test('traffic generated before the index is ready is generated again on water when it comes: the CLI accepts every start', async ({
   page,
 }) => {
-  test.setTimeout(120_000);
-  const release = await holdCoastline(page);
-  await openApp(page);
-  await page.locator('summary', { hasText: 'Generate traffic' }).click();
-  const gen = page.locator('.generate-form');
+  const release = await openHeld(page, 120_000);
   // the default area: the Singapore Strait, with Singapore and Batam in it
-  await gen.getByLabel('Seed').fill('1');
-  await gen.getByLabel('Ships').fill('200');
-  await gen.getByRole('button', { name: 'Generate traffic' }).click();
-  await expect(page.locator('#notice')).toContainText('Generated 200 ships (seed 1). Press Start.');
+  await generateTraffic(page);
   expect(await landState(page)).toBe('loading');
   const saved = async () => {
     const download = page.waitForEvent('download');
@@ -256,15 +237,8 @@ test('traffic generated before the index is ready is generated again on water wh
 test('traffic generated before the index is ready and already running keeps its ships, and the run is told they were not checked for land', async ({
   page,
 }) => {
-  test.setTimeout(120_000);
-  const release = await holdCoastline(page);
-  await openApp(page);
-  await page.locator('summary', { hasText: 'Generate traffic' }).click();
-  const gen = page.locator('.generate-form');
-  await gen.getByLabel('Seed').fill('1');
-  await gen.getByLabel('Ships').fill('200');
-  await gen.getByRole('button', { name: 'Generate traffic' }).click();
-  await expect(page.locator('#notice')).toContainText('Generated 200 ships (seed 1). Press Start.');
+  const release = await openHeld(page, 120_000);
+  await generateTraffic(page);
   await start(page);
   await expect.poll(async () => (await shipNames(page))?.length).toBe(201);
   const names = await shipNames(page);

@@ -65,12 +65,29 @@ async function reloadAndRestore(page: Page): Promise<Info> {
   return (await page.evaluate(() => window.__mts.restoreInfo())) as Info;
 }
 
-/** Pauses the run once simulated time reaches `tS`; returns the paused snapshot. */
-async function pauseAt(page: Page, tS: number, timeout: number): Promise<WorldSnapshot> {
+/** Pauses the run once simulated time reaches `tS` (no `timeout`: the test's); returns the paused snapshot. */
+async function pauseAt(page: Page, tS: number, timeout?: number): Promise<WorldSnapshot> {
   await page.waitForFunction((t) => (window.__mts.snapshot()?.tS ?? 0) >= t, tS, { timeout });
   await page.getByRole('button', { name: 'Pause' }).click();
   await expect(page.getByRole('button', { name: 'Resume' })).toBeVisible();
   return snapshot(page);
+}
+
+/**
+ * With IndexedDB failing: pauses at `tS` and waits until localStorage holds the checkpoint of the
+ * paused run (the fallback); returns the paused snapshot.
+ */
+async function pauseKeptInLocalStorage(page: Page, tS: number): Promise<WorldSnapshot> {
+  const before = await pauseAt(page, tS);
+  await expect
+    .poll(() =>
+      page.evaluate(
+        (steps) => JSON.parse(localStorage.getItem('mts.session.v1')!).run?.checkpoint?.stepCount === steps,
+        before.stepCount,
+      ),
+    )
+    .toBe(true);
+  return before;
 }
 
 /** What the test compares: every ship's position, heading and rate of turn, as the snapshot has them. */
@@ -140,17 +157,7 @@ test('IndexedDB refusing the write (quota): the page says so once and keeps the 
     /^Your run cannot be kept in IndexedDB \(the checkpoint could not be written: QuotaExceededError The quota has been exceeded\.\): it is saved in localStorage instead\.$/,
     { timeout: 30_000 },
   );
-  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 40);
-  await page.getByRole('button', { name: 'Pause' }).click();
-  const before = await snapshot(page);
-  await expect
-    .poll(() =>
-      page.evaluate(
-        (steps) => JSON.parse(localStorage.getItem('mts.session.v1')!).run?.checkpoint?.stepCount === steps,
-        before.stepCount,
-      ),
-    )
-    .toBe(true);
+  const before = await pauseKeptInLocalStorage(page, 40);
   expect(await page.evaluate(() => window.__mts.sessionSave().where)).toBe('localStorage');
   // Said once: later saves (every 2 s) say nothing more.
   await page.evaluate(() => (document.getElementById('error-banner')!.textContent = ''));
@@ -176,17 +183,7 @@ test('IndexedDB that cannot be opened: said once, the run kept in localStorage',
     'Your run cannot be kept in IndexedDB (IndexedDB could not be opened: SecurityError IndexedDB is disabled here.): it is saved in localStorage instead.',
     { timeout: 30_000 },
   );
-  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 5);
-  await page.getByRole('button', { name: 'Pause' }).click();
-  const before = await snapshot(page);
-  await expect
-    .poll(() =>
-      page.evaluate(
-        (steps) => JSON.parse(localStorage.getItem('mts.session.v1')!).run?.checkpoint?.stepCount === steps,
-        before.stepCount,
-      ),
-    )
-    .toBe(true);
+  const before = await pauseKeptInLocalStorage(page, 5);
   const info = await reloadAndRestore(page);
   expect(info.fromCheckpoint).toBe(true);
   expect((await snapshot(page)).stepCount).toBe(before.stepCount);
