@@ -10,6 +10,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { field, fill, openApp, readout, readoutNumber, snapshot, waitForSimTime } from './page-helpers';
+import { cliRowAt } from './support/cli';
 import { openWithGoogleStandIn } from './support/google-stand-in-route';
 
 const CURRENT_COLOR = '#00838f';
@@ -47,22 +48,6 @@ function bearingDeg(a: { lat: number; lng: number }, b: { lat: number; lng: numb
 async function pressKey(page: Page, key: string): Promise<void> {
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await page.keyboard.press(key);
-}
-
-/** Ship 0's CSV row at `tS` of `npm run simulate` on `file` (every step). */
-function cliRow(file: string, tS: number): string[] {
-  const csv = execFileSync(
-    'npx',
-    ['tsx', 'src/cli/simulate.ts', file, '--every', '0.05', '--duration', String(Math.ceil(tS) + 1)],
-    { encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 },
-  );
-  const row = csv
-    .trim()
-    .split('\n')
-    .map((l) => l.split(','))
-    .find((r) => r[1] === 'Own ship' && Math.abs(Number(r[0]) - tS) < 1e-6);
-  if (!row) throw new Error(`no CLI row at t = ${tS}`);
-  return row;
 }
 
 test.describe('environment and engine telegraph in the page', () => {
@@ -227,7 +212,7 @@ test.describe('environment and engine telegraph in the page', () => {
     await expect(field(page, 'Wind from (°)')).toHaveValue('300');
 
     // The CLI on the saved file gives the driven run's values at the same time.
-    const row = cliRow(file, driven.tS);
+    const row = cliRowAt(file, driven.tS);
     expect(Number(row[6])).toBeCloseTo(driven.ships[0].headingDeg, 5);
     expect(Number(row[2])).toBeCloseTo(driven.ships[0].latDeg, 7);
 
@@ -242,7 +227,7 @@ test.describe('environment and engine telegraph in the page', () => {
     await waitForSimTime(page, 95);
     await page.getByRole('button', { name: 'Pause' }).click();
     const replay = await snapshot(page);
-    const r2 = cliRow(file, replay.tS);
+    const r2 = cliRowAt(file, replay.tS);
     expect(Number(r2[6])).toBeCloseTo(replay.ships[0].headingDeg, 5);
     expect(replay.ships[0].engineOrder).toBe('slow_astern');
   });

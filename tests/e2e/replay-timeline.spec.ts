@@ -8,6 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { fill, openApp, snapshot, waitForSimTime } from './page-helpers';
+import { drivenVlccFile } from '../scenarioFiles';
 
 /** Ship `ship`'s heading at whole second `tS` from the CLI's track CSV of `file`. */
 function cliHeadingDeg(file: string, tS: number, ship: string): number {
@@ -128,27 +129,8 @@ test('a 6-hour file: every jump re-simulates from the nearest checkpoint, in wel
   const file = testInfo.outputPath('six-hours.json');
   writeFileSync(
     file,
-    JSON.stringify({
-      version: 1,
-      name: 'Six hours',
-      dtS: 0.05,
-      durationS: hours * 3600,
-      ships: [
-        {
-          name: 'VLCC',
-          model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-          lengthM: 320,
-          breadthM: 58,
-          speedKn: 15.5,
-          rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-          start: { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 },
-          rudderCommands: Array.from({ length: hours * 3 }, (_, k) => ({
-            atS: k * 1200 + 7.5,
-            deg: k % 2 ? -10 : 15,
-          })),
-        },
-      ],
-    }),
+    // one driven VLCC, a rudder command every 20 min (bench/checkpoint.ts times the same file)
+    JSON.stringify(drivenVlccFile(hours, 'Six hours')),
   );
   await openApp(page);
   await page.locator('input[type=file]').setInputFiles(file);

@@ -3,26 +3,12 @@
  * one Undo away, and the saved file loaded on the page replays every rudder command exactly as the
  * CLI does — the page's heading against `npm run simulate` on the same file at the same time.
  */
-import { execFileSync } from 'node:child_process';
 import { expect, test } from '@playwright/test';
 import { fill, openApp, snapshot, waitForSimTime } from './page-helpers';
+import { cliRowAt } from './support/cli';
 
-/** Ship 0's heading at `tS` in the CLI's track CSV of `file` (one row per step, run on to `tS`). */
-function cliHeadingDeg(file: string, tS: number): number {
-  const csv = execFileSync(
-    'npx',
-    ['tsx', 'src/cli/simulate.ts', file, '--every', '0.05', '--duration', String(Math.ceil(tS) + 1)],
-    { encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 },
-  );
-  const rows = csv
-    .trim()
-    .split('\n')
-    .slice(1)
-    .map((l) => l.split(','));
-  const row = rows.find((r) => r[1] === 'Own ship' && Math.abs(Number(r[0]) - tS) < 1e-6);
-  if (!row) throw new Error(`no CLI row at t = ${tS}`);
-  return Number(row[6]);
-}
+/** Ship 0's heading at `tS` in the CLI's track CSV of `file` (one row per step). */
+const cliHeadingDeg = (file: string, tS: number): number => Number(cliRowAt(file, tS)[6]);
 
 test('a driven run: Reset keeps it one Undo away; saved and loaded again it replays as the CLI does', async ({
   page,
