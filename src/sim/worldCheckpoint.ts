@@ -30,7 +30,7 @@ import {
   type Waypoint,
 } from './autopilot/index';
 import { SHIP_COLUMN_NAMES } from './shipColumns';
-import type { World, WorldState } from './world';
+import type { StepPilot, World, WorldState } from './world';
 
 export const CHECKPOINT_VERSION = 1;
 
@@ -108,7 +108,8 @@ export function restoreCheckpoint(world: World, cp: WorldCheckpoint): void {
   });
 }
 
-type PilotConfig =
+/** What a pilot was built from (its kind and construction arguments; the ship gives the rest). */
+export type PilotConfig =
   | { readonly kind: 'heading'; readonly headingRad: number; readonly profile: SteeringProfile }
   | {
       readonly kind: 'route';
@@ -132,19 +133,23 @@ function buildPilot(world: World, i: number, c: PilotConfig): HeadingPilot | Rou
 /** A pilot's fields as first built, per pilot (its configuration never changes). */
 const builtFields = new WeakMap<object, PlainRecord>();
 
-function capturePilot(world: World, i: number): PilotCheckpoint | null {
-  const p = world.autopilot(i);
-  if (p === null) return null;
-  let config: PilotConfig;
-  if (p instanceof HeadingPilot) config = { kind: 'heading', headingRad: p.headingRad, profile: p.profile };
-  else if (p instanceof RoutePilot)
-    config = {
+/** Ship `i`'s pilot `p` as the config it was built from; throws for a kind checkpoints do not know. */
+export function pilotConfig(p: StepPilot, i: number): PilotConfig {
+  if (p instanceof HeadingPilot) return { kind: 'heading', headingRad: p.headingRad, profile: p.profile };
+  if (p instanceof RoutePilot)
+    return {
       kind: 'route',
       waypoints: p.guidance.waypoints,
       options: p.guidance.options,
       profile: p.profile,
     };
-  else throw new CheckpointError(`ship ${i}: its pilot is of a kind checkpoints do not know`);
+  throw new CheckpointError(`ship ${i}: its pilot is of a kind checkpoints do not know`);
+}
+
+function capturePilot(world: World, i: number): PilotCheckpoint | null {
+  const p = world.autopilot(i);
+  if (p === null) return null;
+  const config = pilotConfig(p, i);
   // Only what differs from a pilot just built: a checkpoint of a big fleet stays small.
   let built = builtFields.get(p);
   if (!built) builtFields.set(p, (built = captureFields(buildPilot(world, i, config)) as PlainRecord));

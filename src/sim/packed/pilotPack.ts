@@ -4,9 +4,8 @@
  * list (booleans as 0/1), the structure — keys, kinds, strings — to a token list shared by every
  * pilot of the same shape. pilotUnpack.ts reads them back.
  */
-import { HeadingPilot, RoutePilot } from '../autopilot/index';
 import type { World } from '../world';
-import { CheckpointError } from '../worldCheckpoint';
+import { CheckpointError, pilotConfig } from '../worldCheckpoint';
 import type { PackedPilots, ShapeToken } from './layout';
 
 /** A growable Float64Array. */
@@ -143,19 +142,7 @@ export function packPilots(world: World): PackedPilots {
     if (p === null) continue;
     // The same config as capturePilot's (worldCheckpoint.ts); every field, not a diff: no pilot is
     // built to compare with (that costs a trial-free but real construction per ship).
-    let config: Record<string, unknown>;
-    if (p instanceof HeadingPilot)
-      config = { kind: 'heading', headingRad: p.headingRad, profile: p.profile, fields: p };
-    else if (p instanceof RoutePilot)
-      config = {
-        kind: 'route',
-        waypoints: p.guidance.waypoints,
-        options: p.guidance.options,
-        profile: p.profile,
-        fields: p,
-      };
-    else throw new CheckpointError(`ship ${i}: its pilot is of a kind checkpoints do not know`);
-    shapeOf[i] = packer.add(config);
+    shapeOf[i] = packer.add({ ...pilotConfig(p, i), fields: p });
   }
   offsets[n] = packer.values.n;
   return { shapes: packer.shapes, shapeOf, offsets, values: packer.values.done() };
