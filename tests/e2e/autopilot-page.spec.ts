@@ -1,5 +1,5 @@
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { fill, openApp, snapshot, waitForSimTime } from './page-helpers';
+import { fill, fillHandyShip, openApp, snapshot, waitForSimTime } from './page-helpers';
 
 /** The Autopilot panel (issue 9.2 on the page): heading hold, a route drawn on the map, off. */
 const status = (page: Page) => page.locator('#autopilot-status');
@@ -54,13 +54,7 @@ test.describe('autopilot on the page', () => {
 
   test('a route drawn by clicking the map is followed waypoint by waypoint', async ({ page }) => {
     await openApp(page);
-    // A handy ship (L 120 m, 18 kn): its turns fit the map's view at the start zoom.
-    await fill(page, 'K′', 2);
-    await fill(page, 'T′', 1.2);
-    await fill(page, 'Ship length (m)', 120);
-    await fill(page, 'Ship breadth (m)', 20);
-    await fill(page, 'Ship speed (kn)', 18);
-    await fill(page, 'Rudder velocity (°/s)', 2.3);
+    await fillHandyShip(page);
     await page.getByRole('button', { name: 'Start' }).click();
     const map = page.locator('#map');
     const p0 = await shipPoint(page);

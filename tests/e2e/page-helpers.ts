@@ -18,6 +18,16 @@ export async function fill(page: Page, label: string, value: string | number): P
   await field(page, label).fill(String(value));
 }
 
+/** A handy ship in the form (K′ 2, T′ 1.2, L 120 m, B 20 m, 18 kn, 2.3 °/s): its turns fit the map's view at the start zoom. */
+export async function fillHandyShip(page: Page): Promise<void> {
+  await fill(page, 'K′', 2);
+  await fill(page, 'T′', 1.2);
+  await fill(page, 'Ship length (m)', 120);
+  await fill(page, 'Ship breadth (m)', 20);
+  await fill(page, 'Ship speed (kn)', 18);
+  await fill(page, 'Rudder velocity (°/s)', 2.3);
+}
+
 export async function snapshot(page: Page): Promise<WorldSnapshot> {
   const s = await page.evaluate(() => window.__mts.snapshot());
   if (!s) throw new Error('no snapshot: is the ship running?');

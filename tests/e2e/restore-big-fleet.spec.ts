@@ -8,6 +8,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { openApp, snapshot } from './page-helpers';
+import { reloadAndRestore } from './support/restore';
 import type { WorldSnapshot } from '../../src/sim/ship';
 
 /** An own ship and 4 999 generated traffic ships on a lane in the open Bay of Bengal. */
@@ -40,14 +41,6 @@ const FLEET = {
   },
 };
 
-interface Info {
-  ms: number;
-  readMs?: number;
-  atMs: number;
-  fromCheckpoint: boolean;
-  replayedSteps: number;
-}
-
 async function loadFleet(page: Page, scenario: object = FLEET): Promise<void> {
   await page.locator('input[type=file]').setInputFiles({
     name: 'fleet.json',
@@ -55,14 +48,6 @@ async function loadFleet(page: Page, scenario: object = FLEET): Promise<void> {
     buffer: Buffer.from(JSON.stringify(scenario)),
   });
   await expect(page.getByRole('status').filter({ hasText: 'Loaded "' })).toBeVisible({ timeout: 120_000 });
-}
-
-async function reloadAndRestore(page: Page): Promise<Info> {
-  await page.reload();
-  await expect(page.getByRole('status').filter({ hasText: 'Restored your run' })).toBeVisible({
-    timeout: 120_000,
-  });
-  return (await page.evaluate(() => window.__mts.restoreInfo())) as Info;
 }
 
 /** Pauses the run once simulated time reaches `tS` (no `timeout`: the test's); returns the paused snapshot. */

@@ -7,25 +7,10 @@
  */
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { fill, openApp, snapshot, waitForSimTime } from './page-helpers';
+import { fillHandyShip, openApp, snapshot, waitForSimTime } from './page-helpers';
+import { reloadAndRestore } from './support/restore';
 
 const KEY = 'mts.session.v1';
-
-interface Info {
-  ms: number;
-  readMs?: number;
-  atMs: number;
-  fromCheckpoint: boolean;
-  replayedSteps: number;
-}
-
-async function reloadAndRestore(page: Page): Promise<Info> {
-  await page.reload();
-  await expect(page.getByRole('status').filter({ hasText: 'Restored your run' })).toBeVisible({
-    timeout: 120_000,
-  });
-  return (await page.evaluate(() => window.__mts.restoreInfo())) as Info;
-}
 
 /** The run so far as Save scenario writes it. */
 async function savedScenario(page: Page): Promise<unknown> {
@@ -130,12 +115,7 @@ test('the own autopilot comes back with the run: its route, where it was on it, 
 }) => {
   test.setTimeout(180_000);
   await openApp(page);
-  await fill(page, 'K′', 2);
-  await fill(page, 'T′', 1.2);
-  await fill(page, 'Ship length (m)', 120);
-  await fill(page, 'Ship breadth (m)', 20);
-  await fill(page, 'Ship speed (kn)', 18);
-  await fill(page, 'Rudder velocity (°/s)', 2.3);
+  await fillHandyShip(page);
   await page.getByRole('button', { name: 'Start' }).click();
   const map = page.locator('#map');
   await expect.poll(() => page.evaluate(() => window.__mts.map().shipScreenPoint(0))).not.toBeNull();
