@@ -11,7 +11,13 @@ import {
   queuedShip,
   shipFromForm,
 } from '../../../src/app/formScenario';
-import { LiveTrial, describeTrial, planFor, type TrialRequest } from '../../../src/app/liveTrial';
+import {
+  LiveTrial,
+  describeTrial,
+  planFor,
+  type LiveTrialResult,
+  type TrialRequest,
+} from '../../../src/app/liveTrial';
 import { fitRecord } from '../../../src/app/ktFit';
 import { buildWorld, toShipSpec, validateScenario } from '../../../src/io/scenario';
 import { runTurningTrial, runZigzagTrial, appendSample, emptyTrack } from '../../../src/sim/trials/index';
@@ -143,6 +149,17 @@ describe('a trial driven live through the page loop', () => {
 describe('results table rows and map markers', () => {
   const kvlcc2 = shipFromForm(mmgForm, []);
   const start = { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 };
+  /** What the results panel and the map get of a finished `trial` of the KVLCC2 from `start`. */
+  const resultOf = (trial: LiveTrial, metrics: LiveTrialResult['metrics']): LiveTrialResult => ({
+    request: trial.request,
+    metrics,
+    track: trial.track,
+    commands: trial.commands,
+    start,
+    lengthM: 320,
+    ship: kvlcc2,
+    dtS: 0.05,
+  });
 
   it('turning: advance and tactical diameter in m and L with the IMO limit and pass', () => {
     const { trial } = liveRun([kvlcc2], { kind: 'turning', rudderDeg: 35 });
@@ -159,16 +176,7 @@ describe('results table rows and map markers', () => {
     expect(rows.find((r) => r.quantity === 'Speed loss in the turn')!.value).toMatch(/^\d+\.\d %$/);
     expect(imoSummary(m.imo)).toBe('IMO MSC.137(76): all 2 criteria pass.');
 
-    const result = {
-      request: trial.request,
-      metrics: m,
-      track: trial.track,
-      commands: trial.commands,
-      start,
-      lengthM: 320,
-      ship: kvlcc2,
-      dtS: 0.05,
-    };
+    const result = resultOf(trial, m);
     expect(resultRows(result)).toEqual(rows);
     const ann = trialAnnotations(result);
     expect(ann.map((a) => a.label)).toEqual([
@@ -205,16 +213,7 @@ describe('results table rows and map markers', () => {
     expect(first.limit).toBe('≤ 20°'); // L/V = 40 s ≥ 30 s
     expect(rows.find((r) => r.quantity === 'Second overshoot angle')!.limit).toBe('≤ 40°');
     expect(rows.find((r) => r.quantity === 'Distance run to first switch')!.limit).toBe('≤ 800 m (2.5 L)');
-    const ann = trialAnnotations({
-      request: req,
-      metrics: m,
-      track: trial.track,
-      commands: trial.commands,
-      start,
-      lengthM: 320,
-      ship: kvlcc2,
-      dtS: 0.05,
-    });
+    const ann = trialAnnotations(resultOf(trial, m));
     expect(ann.filter((a) => /^\d(nd|rd|th) execute, \d+ s$/.test(a.label))).toHaveLength(4);
     expect(ann.at(-1)!.label).toBe(`1st overshoot ${m.firstOvershootDeg!.toFixed(1)}°`);
   });

@@ -54,22 +54,30 @@ function reference(steps: readonly number[]): Map<number, string> {
   return out;
 }
 
+/**
+ * Each of `jumps`, in order on one shown world: it lands on that step, re-simulates at most one
+ * interval, and gives the uninterrupted run's bits there.
+ */
+function expectExactJumps(index: ReplayIndex, jumps: readonly number[]): void {
+  const ref = reference(jumps);
+  const shown = buildWorld(scenario);
+  for (const s of jumps) {
+    const n = index.seek(shown, s);
+    expect(shown.stepCount).toBe(s);
+    expect(n).toBeLessThanOrEqual(index.everySteps);
+    expect(bits(shown)).toBe(ref.get(s));
+  }
+}
+
 describe('ReplayIndex', () => {
   it('a jump to any step, forward or back, gives the bits of the uninterrupted run there', () => {
     const endStep = END_S / 0.05;
     fc.assert(
       fc.property(fc.array(fc.integer({ min: 0, max: endStep }), { minLength: 1, maxLength: 6 }), (jumps) => {
-        const ref = reference(jumps);
         const index = new ReplayIndex(scenario, END_S, {}, EVERY_S);
         // Partly indexed in the background, as on the page.
         index.indexSome(endStep / 3);
-        const shown = buildWorld(scenario);
-        for (const s of jumps) {
-          const n = index.seek(shown, s);
-          expect(shown.stepCount).toBe(s);
-          expect(n).toBeLessThanOrEqual(index.everySteps);
-          expect(bits(shown)).toBe(ref.get(s));
-        }
+        expectExactJumps(index, jumps);
       }),
       { numRuns: 8 },
     );
@@ -93,7 +101,6 @@ describe('ReplayIndex', () => {
         fc.integer({ min: 2, max: 7 }),
         fc.array(fc.integer({ min: 0, max: endStep }), { minLength: 1, maxLength: 5 }),
         (cap, jumps) => {
-          const ref = reference(jumps);
           const index = new ReplayIndex(scenario, END_S, {}, EVERY_S, cap);
           // indexed in slices: never more than the cap, always evenly spaced from step 0
           while (!index.indexSome(2_000)) {
@@ -104,13 +111,7 @@ describe('ReplayIndex', () => {
           const doublings = Math.log2(index.everySteps / (EVERY_S / 0.05));
           expect(Number.isInteger(doublings) && doublings >= 1).toBe(true);
           expect(Math.floor(endStep / (index.everySteps / 2)) + 1).toBeGreaterThan(cap);
-          const shown = buildWorld(scenario);
-          for (const s of jumps) {
-            const n = index.seek(shown, s);
-            expect(shown.stepCount).toBe(s);
-            expect(n).toBeLessThanOrEqual(index.everySteps);
-            expect(bits(shown)).toBe(ref.get(s));
-          }
+          expectExactJumps(index, jumps);
         },
       ),
       { numRuns: 6 },

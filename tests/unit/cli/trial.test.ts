@@ -3,6 +3,7 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { vlccFileShip } from '../../scenarioFiles';
 
 const dir = mkdtempSync(join(tmpdir(), 'mts-trial-'));
 let files = 0;
@@ -17,19 +18,7 @@ function scenario(model: object, over: Record<string, unknown> = {}): string {
       version: 1,
       name: 'trial test',
       dtS: 0.1,
-      ships: [
-        {
-          name: 'KVLCC2',
-          model,
-          lengthM: 320,
-          breadthM: 58,
-          speedKn: 15.5,
-          rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-          start: { latDeg: 22.2, lngDeg: 91.8, headingDeg: 0 },
-          rudderCommands: [],
-          ...over,
-        },
-      ],
+      ships: [vlccFileShip({ name: 'KVLCC2', model, ...over })],
     }),
   );
   return file;
