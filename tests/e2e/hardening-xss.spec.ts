@@ -6,19 +6,12 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { openApp } from './page-helpers';
+import { loadScenario } from './support/scenarioFile';
 
 const example = JSON.parse(readFileSync('examples/vlcc-35-turn.json', 'utf8'));
 const PAYLOAD = (n: number) => `<img src=x onerror=window.__pwned=${n}>`;
 const SHIP_NAME = `${PAYLOAD(2)}<script>window.__pwned=3</script>`;
 const FILE_NAME = `${PAYLOAD(4)}.json`;
-
-async function load(page: Page, scenario: object, name: string): Promise<void> {
-  await page.locator('input[type=file]').setInputFiles({
-    name,
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify(scenario)),
-  });
-}
 
 async function nothingRan(page: Page): Promise<void> {
   const r = await page.evaluate(() => ({
@@ -64,7 +57,7 @@ test('markup in scenario, ship and file names and in quoted input shows as typed
     // 2 km west of the own ship, on water (0.02° east is the Chittagong shore: the CLI refuses it)
     start: { ...own.start, lngDeg: own.start.lngDeg - 0.02 },
   };
-  await load(page, { ...example, name: PAYLOAD(1), ships: [own, other] }, FILE_NAME);
+  await loadScenario(page, { ...example, name: PAYLOAD(1), ships: [own, other] }, FILE_NAME);
   const notice = page.locator('#notice');
   await expect(notice).toContainText(`Loaded "${PAYLOAD(1)}"`);
   await expect(page.getByText(`${SHIP_NAME}: K′ 1.4`)).toBeVisible(); // the queued-ship list
@@ -72,7 +65,7 @@ test('markup in scenario, ship and file names and in quoted input shows as typed
 
   // An error that quotes the file's value, and names the file.
   const bad = { ...example, ships: [{ ...own, speedKn: PAYLOAD(5) }] };
-  await load(page, bad, FILE_NAME);
+  await loadScenario(page, bad, FILE_NAME);
   await expect(page.getByText(`(got "${PAYLOAD(5)}")`)).toBeVisible();
   await expect(page.getByText(`${FILE_NAME} was not loaded`)).toBeVisible();
   await nothingRan(page);
@@ -102,7 +95,7 @@ test('a file over the ship limit is refused in the worker with the limit and the
 }) => {
   await openApp(page);
   const ships = Array.from({ length: 10_001 }, (_, i) => ({ ...example.ships[0], name: `S${i}` }));
-  await load(page, { ...example, ships }, 'many.json');
+  await loadScenario(page, { ...example, ships }, 'many.json');
   await expect(
     page.getByText(
       'many.json was not loaded — ships: lists 10001 ships, more than the limit of 10000 per file',

@@ -9,6 +9,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { openApp, snapshot } from './page-helpers';
 import { reloadAndRestore } from './support/restore';
+import { loadScenario } from './support/scenarioFile';
 import type { WorldSnapshot } from '../../src/sim/ship';
 
 /** An own ship and 4 999 generated traffic ships on a lane in the open Bay of Bengal. */
@@ -42,11 +43,7 @@ const FLEET = {
 };
 
 async function loadFleet(page: Page, scenario: object = FLEET): Promise<void> {
-  await page.locator('input[type=file]').setInputFiles({
-    name: 'fleet.json',
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify(scenario)),
-  });
+  await loadScenario(page, scenario, 'fleet.json');
   await expect(page.getByRole('status').filter({ hasText: 'Loaded "' })).toBeVisible({ timeout: 120_000 });
 }
 

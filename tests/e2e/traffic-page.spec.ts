@@ -12,6 +12,7 @@ import { openApp } from './page-helpers';
 import { loadScenario } from '../../src/io/scenario';
 import { generatedShips } from '../../src/io/trafficScenario';
 import { openWithGoogleStandIn } from './support/google-stand-in-route';
+import { loadScenario as pickScenario } from './support/scenarioFile';
 import { trafficScenario } from './traffic-scenario';
 
 const SCREENS = 'test-results/screens';
@@ -32,13 +33,8 @@ const mapCall = <T>(page: Page, fn: string, ...args: unknown[]) =>
     [fn, args] as const,
   ) as Promise<T>;
 
-async function loadScenarioFile(page: Page, scenario: object, name = 'traffic.json'): Promise<void> {
-  await page.locator('input[type=file]').setInputFiles({
-    name,
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify(scenario)),
-  });
-}
+/** Picks `scenario` in the Load scenario input, as traffic.json. */
+const loadScenarioFile = (page: Page, scenario: object) => pickScenario(page, scenario, 'traffic.json');
 
 const traffic = (page: Page) => page.getByRole('region', { name: 'Traffic', exact: true });
 const alarms = (page: Page) => page.getByRole('region', { name: 'Alarms', exact: true });
