@@ -8,6 +8,8 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { openApp, snapshot } from './page-helpers';
+import { reloadAndRestore } from './support/restore';
+import { loadScenario } from './support/scenarioFile';
 import type { WorldSnapshot } from '../../src/sim/ship';
 
 /** An own ship and 4 999 generated traffic ships on a lane in the open Bay of Bengal. */
@@ -40,37 +42,34 @@ const FLEET = {
   },
 };
 
-interface Info {
-  ms: number;
-  readMs?: number;
-  atMs: number;
-  fromCheckpoint: boolean;
-  replayedSteps: number;
-}
-
 async function loadFleet(page: Page, scenario: object = FLEET): Promise<void> {
-  await page.locator('input[type=file]').setInputFiles({
-    name: 'fleet.json',
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify(scenario)),
-  });
+  await loadScenario(page, scenario, 'fleet.json');
   await expect(page.getByRole('status').filter({ hasText: 'Loaded "' })).toBeVisible({ timeout: 120_000 });
 }
 
-async function reloadAndRestore(page: Page): Promise<Info> {
-  await page.reload();
-  await expect(page.getByRole('status').filter({ hasText: 'Restored your run' })).toBeVisible({
-    timeout: 120_000,
-  });
-  return (await page.evaluate(() => window.__mts.restoreInfo())) as Info;
-}
-
-/** Pauses the run once simulated time reaches `tS`; returns the paused snapshot. */
-async function pauseAt(page: Page, tS: number, timeout: number): Promise<WorldSnapshot> {
+/** Pauses the run once simulated time reaches `tS` (no `timeout`: the test's); returns the paused snapshot. */
+async function pauseAt(page: Page, tS: number, timeout?: number): Promise<WorldSnapshot> {
   await page.waitForFunction((t) => (window.__mts.snapshot()?.tS ?? 0) >= t, tS, { timeout });
   await page.getByRole('button', { name: 'Pause' }).click();
   await expect(page.getByRole('button', { name: 'Resume' })).toBeVisible();
   return snapshot(page);
+}
+
+/**
+ * With IndexedDB failing: pauses at `tS` and waits until localStorage holds the checkpoint of the
+ * paused run (the fallback); returns the paused snapshot.
+ */
+async function pauseKeptInLocalStorage(page: Page, tS: number): Promise<WorldSnapshot> {
+  const before = await pauseAt(page, tS);
+  await expect
+    .poll(() =>
+      page.evaluate(
+        (steps) => JSON.parse(localStorage.getItem('mts.session.v1')!).run?.checkpoint?.stepCount === steps,
+        before.stepCount,
+      ),
+    )
+    .toBe(true);
+  return before;
 }
 
 /** What the test compares: every ship's position, heading and rate of turn, as the snapshot has them. */
@@ -140,17 +139,7 @@ test('IndexedDB refusing the write (quota): the page says so once and keeps the 
     /^Your run cannot be kept in IndexedDB \(the checkpoint could not be written: QuotaExceededError The quota has been exceeded\.\): it is saved in localStorage instead\.$/,
     { timeout: 30_000 },
   );
-  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 40);
-  await page.getByRole('button', { name: 'Pause' }).click();
-  const before = await snapshot(page);
-  await expect
-    .poll(() =>
-      page.evaluate(
-        (steps) => JSON.parse(localStorage.getItem('mts.session.v1')!).run?.checkpoint?.stepCount === steps,
-        before.stepCount,
-      ),
-    )
-    .toBe(true);
+  const before = await pauseKeptInLocalStorage(page, 40);
   expect(await page.evaluate(() => window.__mts.sessionSave().where)).toBe('localStorage');
   // Said once: later saves (every 2 s) say nothing more.
   await page.evaluate(() => (document.getElementById('error-banner')!.textContent = ''));
@@ -176,17 +165,7 @@ test('IndexedDB that cannot be opened: said once, the run kept in localStorage',
     'Your run cannot be kept in IndexedDB (IndexedDB could not be opened: SecurityError IndexedDB is disabled here.): it is saved in localStorage instead.',
     { timeout: 30_000 },
   );
-  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 5);
-  await page.getByRole('button', { name: 'Pause' }).click();
-  const before = await snapshot(page);
-  await expect
-    .poll(() =>
-      page.evaluate(
-        (steps) => JSON.parse(localStorage.getItem('mts.session.v1')!).run?.checkpoint?.stepCount === steps,
-        before.stepCount,
-      ),
-    )
-    .toBe(true);
+  const before = await pauseKeptInLocalStorage(page, 5);
   const info = await reloadAndRestore(page);
   expect(info.fromCheckpoint).toBe(true);
   expect((await snapshot(page)).stepCount).toBe(before.stepCount);

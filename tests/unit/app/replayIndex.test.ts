@@ -10,28 +10,21 @@ import {
 import { buildWorld, validateScenario } from '../../../src/io/scenario';
 import type { World } from '../../../src/sim/world';
 import { captureCheckpoint, encodeCheckpoint } from '../../../src/sim/worldCheckpoint';
+import { KVLCC2_SHIP, NOMOTO_SHIP, WIND_AND_CURRENT } from './recordingScenario';
 
 const END_S = 1200;
 const EVERY_S = 60;
 
+/** recording.test's two ships with other commands; the KVLCC2 on a heading autopilot. */
 const scenario = validateScenario({
   version: 1,
   name: 'replay index',
   dtS: 0.05,
   durationS: END_S,
-  environment: {
-    wind: { fromDeg: 250, speedKn: 20, gustKn: 6, seed: 3 },
-    current: { setDeg: 45, driftKn: 1 },
-  },
+  environment: WIND_AND_CURRENT,
   ships: [
     {
-      name: 'Nomoto',
-      model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-      lengthM: 320,
-      breadthM: 58,
-      speedKn: 15.5,
-      rudder: { rateDegPerS: 1.76, maxDeg: 35 },
-      start: { latDeg: 1.2, lngDeg: 103.7, headingDeg: 80 },
+      ...NOMOTO_SHIP,
       rudderCommands: [
         { atS: 0, deg: 20 },
         { atS: 137.3, deg: -15 },
@@ -40,13 +33,7 @@ const scenario = validateScenario({
       engineCommands: [{ atS: 400, order: 'slow_ahead' }],
     },
     {
-      name: 'KVLCC2',
-      model: { type: 'mmg', preset: 'KVLCC2' },
-      lengthM: 320,
-      breadthM: 58,
-      speedKn: 15.5,
-      rudder: { rateDegPerS: 2.32, maxDeg: 35 },
-      start: { latDeg: 1.21, lngDeg: 103.7, headingDeg: 0 },
+      ...KVLCC2_SHIP,
       engineCommands: [{ atS: 700, order: 'half_ahead' }],
       autopilot: { mode: 'heading', headingDeg: 120 },
     },
@@ -67,22 +54,30 @@ function reference(steps: readonly number[]): Map<number, string> {
   return out;
 }
 
+/**
+ * Each of `jumps`, in order on one shown world: it lands on that step, re-simulates at most one
+ * interval, and gives the uninterrupted run's bits there.
+ */
+function expectExactJumps(index: ReplayIndex, jumps: readonly number[]): void {
+  const ref = reference(jumps);
+  const shown = buildWorld(scenario);
+  for (const s of jumps) {
+    const n = index.seek(shown, s);
+    expect(shown.stepCount).toBe(s);
+    expect(n).toBeLessThanOrEqual(index.everySteps);
+    expect(bits(shown)).toBe(ref.get(s));
+  }
+}
+
 describe('ReplayIndex', () => {
   it('a jump to any step, forward or back, gives the bits of the uninterrupted run there', () => {
     const endStep = END_S / 0.05;
     fc.assert(
       fc.property(fc.array(fc.integer({ min: 0, max: endStep }), { minLength: 1, maxLength: 6 }), (jumps) => {
-        const ref = reference(jumps);
         const index = new ReplayIndex(scenario, END_S, {}, EVERY_S);
         // Partly indexed in the background, as on the page.
         index.indexSome(endStep / 3);
-        const shown = buildWorld(scenario);
-        for (const s of jumps) {
-          const n = index.seek(shown, s);
-          expect(shown.stepCount).toBe(s);
-          expect(n).toBeLessThanOrEqual(index.everySteps);
-          expect(bits(shown)).toBe(ref.get(s));
-        }
+        expectExactJumps(index, jumps);
       }),
       { numRuns: 8 },
     );
@@ -106,7 +101,6 @@ describe('ReplayIndex', () => {
         fc.integer({ min: 2, max: 7 }),
         fc.array(fc.integer({ min: 0, max: endStep }), { minLength: 1, maxLength: 5 }),
         (cap, jumps) => {
-          const ref = reference(jumps);
           const index = new ReplayIndex(scenario, END_S, {}, EVERY_S, cap);
           // indexed in slices: never more than the cap, always evenly spaced from step 0
           while (!index.indexSome(2_000)) {
@@ -117,13 +111,7 @@ describe('ReplayIndex', () => {
           const doublings = Math.log2(index.everySteps / (EVERY_S / 0.05));
           expect(Number.isInteger(doublings) && doublings >= 1).toBe(true);
           expect(Math.floor(endStep / (index.everySteps / 2)) + 1).toBeGreaterThan(cap);
-          const shown = buildWorld(scenario);
-          for (const s of jumps) {
-            const n = index.seek(shown, s);
-            expect(shown.stepCount).toBe(s);
-            expect(n).toBeLessThanOrEqual(index.everySteps);
-            expect(bits(shown)).toBe(ref.get(s));
-          }
+          expectExactJumps(index, jumps);
         },
       ),
       { numRuns: 6 },
