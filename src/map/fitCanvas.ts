@@ -1,7 +1,9 @@
 /**
  * Sizes a map canvas to cover `widthPx` × `heightPx` CSS px at the device pixel ratio (its backing
  * store in device px, its CSS size in CSS px), the one rule of the traffic and trail canvases of
- * both providers. A resize clears the canvas and resets its context's state (`resized` says so).
+ * both providers. The CSS size is set whenever it differs, not only when the backing store changes:
+ * a browser zoom changes both the CSS size and the ratio, often leaving the product the same.
+ * A backing-store resize clears the canvas and resets its context's state (`resized` says so).
  */
 export function fitCanvas(
   canvas: HTMLCanvasElement,
@@ -15,8 +17,10 @@ export function fitCanvas(
   if (resized) {
     canvas.width = w;
     canvas.height = h;
-    canvas.style.width = `${widthPx}px`;
-    canvas.style.height = `${heightPx}px`;
   }
+  const cssW = `${widthPx}px`;
+  const cssH = `${heightPx}px`;
+  if (canvas.style.width !== cssW) canvas.style.width = cssW;
+  if (canvas.style.height !== cssH) canvas.style.height = cssH;
   return { w, h, dpr, resized };
 }

@@ -235,10 +235,9 @@ test('the trail is drawn along its whole path (trail canvas), and again after a 
   ];
   for (const [name, moveTo] of views) {
     if (moveTo) await setView(page, moveTo);
-    // Leaflet animates a pan within the screen (0.25 s): let it end before the screenshot.
-    await page.waitForTimeout(600);
     const view = moveTo ?? { lat: start.lat + 0.004, lng: start.lng + 0.004, zoom: start.zoom };
-    const { png, w, h } = await mapShot(page, name);
+    // Leaflet animates a pan within the screen (0.25 s): the picture is taken once it holds still.
+    const { png, w, h } = await stillMapShot(page, name);
     const ship = toPixel(view, w, h, last.lat, last.lng);
     const startMarker = toPixel(view, w, h, pts[0].lat, pts[0].lng);
     // Midpoints of the segments stroked on the trail canvas (all but the tail), away from the hull
@@ -253,4 +252,28 @@ test('the trail is drawn along its whole path (trail canvas), and again after a 
     const missed = mids.filter((_, i) => !line[i]);
     expect(missed, `${name}: segment midpoints with no trail colour near`).toEqual([]);
   }
+
+  // A zoom animation scales the drawn trail with the map, as Leaflet's own renderers do (it is not
+  // hidden until the zoom ends): in the frame the animation starts, the canvas is shown, scaled ×2.
+  const zoomIn = views[2][1]!;
+  const during = await page.evaluate(async (v) => {
+    window.__mts.map().setView({ lat: v.lat, lng: v.lng }, v.zoom + 1);
+    await new Promise((r) => requestAnimationFrame(r));
+    const c = document.querySelector<HTMLCanvasElement>('.mts-trail-canvas')!;
+    return { transform: c.style.transform, visibility: getComputedStyle(c).visibility };
+  }, zoomIn);
+  expect(during.visibility).toBe('visible');
+  expect(during.transform).toContain('scale(2)');
 });
+
+/** A screenshot of the map once two taken 150 ms apart are the same (animations over). */
+async function stillMapShot(page: Page, name: string): Promise<{ png: Buffer; w: number; h: number }> {
+  let shot = await mapShot(page, name);
+  for (let i = 0; i < 20; i++) {
+    await page.waitForTimeout(150);
+    const next = await mapShot(page, name);
+    if (next.png.equals(shot.png)) return next;
+    shot = next;
+  }
+  throw new Error(`${name}: the map did not hold still`);
+}

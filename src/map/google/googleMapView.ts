@@ -179,7 +179,7 @@ export class GoogleMapView implements MapView {
     this.arrows.clear();
     this.ships.clear();
     this.traffic.clear();
-    this.trafficOverlay.redraw();
+    this.trafficOverlay.drawNow();
   }
 
   fitBounds(b: GeoBounds, paddingPx = 40): void {
@@ -196,7 +196,7 @@ export class GoogleMapView implements MapView {
     // Ships gaining or losing a trail get (or lose) their outline now, not at the next snapshot.
     const last = this.traffic.lastSnapshot;
     if (last) this.ships.update(this.traffic.update(last));
-    this.trafficOverlay.redraw();
+    this.trafficOverlay.drawNow();
   }
 
   onShipClick(handler: ((index: number) => void) | null): void {

@@ -19,7 +19,10 @@ import type { GoogleLibraries } from './googleLoader';
 
 export interface GoogleTrafficOverlay {
   viewport(): MapViewport;
+  /** A new snapshot: drawn if it changes the picture, in a frame free for it (else the next). */
   redraw(): void;
+  /** Draws now whatever changed (the traffic was cleared or restyled). */
+  drawNow(): void;
   destroy(): void;
 }
 
@@ -95,6 +98,11 @@ export function createGoogleTrafficOverlay(
   return {
     viewport,
     redraw,
+    drawNow: () => {
+      if (redrawFrame) cancelAnimationFrame(redrawFrame);
+      redrawFrame = 0;
+      overlay.draw();
+    },
     destroy: () => {
       if (redrawFrame) cancelAnimationFrame(redrawFrame);
       overlay.setMap(null);

@@ -123,7 +123,10 @@ export class OfflineMapView implements MapView {
     });
     // The heading symbol's size is fixed in pixels: redraw outlines when the scale changes.
     this.map.on('zoomend', () => this.ships.redrawOutlines());
-    this.map.on('moveend', () => this.ships.recentre(this.map.getCenter().lng));
+    this.map.on('moveend', () => {
+      this.ships.recentre(this.map.getCenter().lng);
+      this.trails.flush();
+    });
     // Wind and current arrows at the steered ship, a fixed size in pixels: redrawn on zoom too.
     this.arrows = new EnvironmentArrows({
       zoom: () => this.map.getZoom(),
@@ -185,6 +188,8 @@ export class OfflineMapView implements MapView {
 
   update(snapshot: WorldSnapshot): void {
     this.ships.update(this.traffic.update(snapshot));
+    // A trail thinned or a ship gone: the trail canvas is redrawn now, with the tails just moved.
+    this.trails.flush();
     this.arrows.update(snapshot);
     this.trafficLayer.redrawIfChanged();
   }
@@ -192,6 +197,7 @@ export class OfflineMapView implements MapView {
   clear(): void {
     this.arrows.clear();
     this.ships.clear();
+    this.trails.flush();
     this.traffic.clear();
     this.trafficLayer.redraw();
   }
@@ -218,6 +224,7 @@ export class OfflineMapView implements MapView {
     // Ships gaining or losing a trail get (or lose) their outline now, not at the next snapshot.
     const last = this.traffic.lastSnapshot;
     if (last) this.ships.update(this.traffic.update(last));
+    this.trails.flush();
     this.trafficLayer.redraw();
   }
 

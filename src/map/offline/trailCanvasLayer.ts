@@ -8,15 +8,21 @@
  * What is on the canvas is each path but its last segment (the moving tail, which the ship drawer
  * draws as a two-point Leaflet line so the per-frame move redraws only its own small box). When a
  * point is appended the segment it commits is stroked onto the canvas as it is (no clear): the
- * per-frame cost does not grow with the trail's length. The whole canvas is redrawn on a view
- * change (move, zoom, resize) and, once in the next animation frame however many asked, after a
- * trail was thinned, moved by 360° or removed.
+ * per-frame cost does not grow with the trail's length. The whole canvas is redrawn when the view
+ * changes (move, zoom, resize: once, however many of Leaflet's events one change fires), and after
+ * a trail was thinned, moved by 360° or removed — once, at the end of the map update that asked
+ * (flush) or else in the next animation frame.
  *
  * Like the traffic canvas it sits at the container's top-left in layer coordinates, moves with
- * the map while dragging and is redrawn on every move; Leaflet hides it during the zoom animation
- * (leaflet-zoom-hide). Longitudes are drawn as they are stored (continuous, not wrapped to the
+ * the map while dragging and is redrawn on every move. During a zoom animation the picture is
+ * scaled with the map, as Leaflet's own renderers do (leaflet-zoom-animated), and redrawn at the
+ * new zoom when it ends. Longitudes are drawn as they are stored (continuous, not wrapped to the
  * copy of the world nearest the view), as Leaflet draws a polyline: a trail across the
  * antimeridian is one line.
+ *
+ * Strokes are opaque and the layer as a whole is 90 % opaque, so segments stroked one by one do
+ * not darken where they meet; crossing trails of two ships do not blend (the later stroke is on
+ * top).
  */
 import L from 'leaflet';
 
@@ -42,13 +48,20 @@ export class TrailCanvasLayer {
   private readonly canvas: HTMLCanvasElement;
   private readonly ctx: CanvasRenderingContext2D | null;
   private readonly trails = new Set<DrawnTrail>();
-  private readonly onMove = () => this.redraw();
+  private readonly onMove = () => this.redrawIfMoved();
+  private readonly onZoomAnim = (e: L.ZoomAnimEvent) => this.animateZoom(e);
   private redrawFrame = 0;
-  // The view of the last full redraw (the one the canvas shows): the world's size in px and where
-  // its origin falls in container px.
-  private scale = 1;
+  // The view of the last full redraw (the one the canvas shows): the world's size in px, where its
+  // origin falls in container px, the canvas's CSS size, and the lat/lng of its top-left corner.
+  private scale = 0;
   private offX = 0;
   private offY = 0;
+  private widthPx = 0;
+  private heightPx = 0;
+  private zoom = 0;
+  private topLeftLatLng: L.LatLng | null = null;
+  /** A zoom animation scaled the canvas: the next redraw must happen (it puts it back). */
+  private scaled = false;
   /** Full redraws so far (tests and the bench). */
   redraws = 0;
 
@@ -56,11 +69,12 @@ export class TrailCanvasLayer {
     const pane = map.createPane(TRAIL_PANE);
     pane.style.zIndex = '445';
     pane.style.pointerEvents = 'none';
-    this.canvas = L.DomUtil.create('canvas', 'mts-trail-canvas leaflet-zoom-hide', pane);
+    this.canvas = L.DomUtil.create('canvas', 'mts-trail-canvas leaflet-zoom-animated', pane);
     this.canvas.setAttribute('aria-hidden', 'true');
     this.canvas.style.opacity = String(TRAIL_OPACITY);
     this.ctx = this.canvas.getContext('2d');
     map.on('move zoom resize viewreset zoomend', this.onMove);
+    map.on('zoomanim', this.onZoomAnim);
     this.redraw();
   }
 
@@ -90,6 +104,11 @@ export class TrailCanvasLayer {
     if (this.trails.has(t)) this.requestRedraw();
   }
 
+  /** Does now the redraw asked for the next frame, if any (the end of a map update). */
+  flush(): void {
+    if (this.redrawFrame) this.redraw();
+  }
+
   /** Redraws in the next animation frame (once, however often asked; sooner if a redraw comes first). */
   requestRedraw(): void {
     if (this.redrawFrame) return;
@@ -109,11 +128,17 @@ export class TrailCanvasLayer {
     const size = this.map.getSize();
     const { w, h, dpr } = fitCanvas(this.canvas, size.x, size.y);
     const topLeft = this.map.containerPointToLayerPoint([0, 0]);
+    // Also undoes a zoom animation's scale (setPosition sets the whole transform).
     L.DomUtil.setPosition(this.canvas, topLeft);
+    this.scaled = false;
     const origin = this.map.getPixelOrigin();
-    this.scale = worldSizePx(this.map.getZoom());
+    this.zoom = this.map.getZoom();
+    this.scale = worldSizePx(this.zoom);
     this.offX = -origin.x - topLeft.x;
     this.offY = -origin.y - topLeft.y;
+    this.widthPx = size.x;
+    this.heightPx = size.y;
+    this.topLeftLatLng = this.map.containerPointToLatLng([0, 0]);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, w, h);
     // Setting the canvas size resets the context: the stroke style is set on every full redraw.
@@ -126,6 +151,38 @@ export class TrailCanvasLayer {
       this.stroke(t, 0, t.drawnTo);
     }
     this.redraws++;
+  }
+
+  /** Redraws when the view differs from the one drawn (one change fires several of Leaflet's events). */
+  private redrawIfMoved(): void {
+    const size = this.map.getSize();
+    const topLeft = this.map.containerPointToLayerPoint([0, 0]);
+    const origin = this.map.getPixelOrigin();
+    const same =
+      !this.scaled &&
+      !this.redrawFrame &&
+      worldSizePx(this.map.getZoom()) === this.scale &&
+      -origin.x - topLeft.x === this.offX &&
+      -origin.y - topLeft.y === this.offY &&
+      size.x === this.widthPx &&
+      size.y === this.heightPx;
+    if (!same) this.redraw();
+  }
+
+  /**
+   * A zoom animation starts: scale the picture about its top-left corner to where the new view
+   * puts it, as Leaflet's renderers do (its CSS transition animates it); redrawn when it ends.
+   */
+  private animateZoom(e: L.ZoomAnimEvent): void {
+    if (!this.topLeftLatLng) return;
+    const map = this.map;
+    const scale = map.getZoomScale(e.zoom, this.zoom);
+    const panePos = L.DomUtil.getPosition(map.getPane('mapPane')!);
+    // The layer origin the new view will have (Leaflet's _getNewPixelOrigin, from public calls).
+    const newOrigin = map.project(e.center, e.zoom).subtract(map.getSize().divideBy(2)).add(panePos).round();
+    const offset = map.project(this.topLeftLatLng, e.zoom).subtract(newOrigin);
+    L.DomUtil.setTransform(this.canvas, offset, scale);
+    this.scaled = true;
   }
 
   /**
@@ -156,6 +213,7 @@ export class TrailCanvasLayer {
 
   destroy(): void {
     this.map.off('move zoom resize viewreset zoomend', this.onMove);
+    this.map.off('zoomanim', this.onZoomAnim);
     if (this.redrawFrame) cancelAnimationFrame(this.redrawFrame);
     this.canvas.remove();
   }

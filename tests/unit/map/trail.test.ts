@@ -36,7 +36,7 @@ describe('Trail decimation', () => {
     changes.push(t.push(p.lat, p.lng, 5)); // a new tail
     expect(changes).toEqual(['append', 'append', 'tail', 'tail', 'none', 'append']);
     expect(t.length).toBe(3);
-    expect(t.toArray()[2].lat).toBeCloseTo(p.lat, 12);
+    expect(t.pointAt(2).lat).toBeCloseTo(p.lat, 12);
   });
 
   it('a straight run of ten hours stays small and the tail is the latest position', () => {
@@ -50,7 +50,7 @@ describe('Trail decimation', () => {
     // 287 km at a vertex per 2 km at most
     expect(t.length).toBeLessThanOrEqual(150);
     expect(t.length).toBeGreaterThan(100);
-    const last = t.toArray()[t.length - 1];
+    const last = t.pointAt(t.length - 1);
     expect(geo.computeDistanceBetween(last, p)).toBeLessThan(1e-6);
   });
 
@@ -73,8 +73,8 @@ describe('Trail decimation', () => {
     expect(t.length).toBeLessThan(260);
     let worst = 0;
     for (let i = 1; i < t.length; i++) {
-      const a = t.toArray()[i - 1];
-      const b = t.toArray()[i];
+      const a = t.pointAt(i - 1);
+      const b = t.pointAt(i);
       expect(Math.abs(geo.computeDistanceBetween(c, b) - R)).toBeLessThan(1e-6);
       const mid = geo.computeOffset(a, geo.computeDistanceBetween(a, b) / 2, geo.computeHeading(a, b));
       worst = Math.max(worst, R - geo.computeDistanceBetween(c, mid));
@@ -98,11 +98,11 @@ describe('Trail decimation', () => {
     }
     expect(max).toBeLessThanOrEqual(cap + 1);
     expect(rebuilds).toBeGreaterThan(2);
-    const first = t.toArray()[0];
+    const first = t.pointAt(0);
     expect(geo.computeDistanceBetween(first, geo.computeOffset(c, 800, 0))).toBeLessThan(1e-6);
     // the newest 200 points are still 1.5°-spaced: every one on the circle, steps ≤ ~1.7° of arc
     for (let i = t.length - 200; i < t.length; i++) {
-      const d = geo.computeDistanceBetween(t.toArray()[i - 1], t.toArray()[i]);
+      const d = geo.computeDistanceBetween(t.pointAt(i - 1), t.pointAt(i));
       expect(d).toBeLessThan(800 * 1.7 * (Math.PI / 180));
     }
   });
@@ -115,8 +115,8 @@ describe('Trail decimation', () => {
       t.push(p.lat, p.lng, 80 + i * 0.05);
     }
     for (let i = 1; i < t.length; i++)
-      expect(Math.abs(t.toArray()[i].lng - t.toArray()[i - 1].lng)).toBeLessThan(1);
-    expect(t.toArray()[t.length - 1].lng).toBeGreaterThan(180);
+      expect(Math.abs(t.pointAt(i).lng - t.pointAt(i - 1).lng)).toBeLessThan(1);
+    expect(t.pointAt(t.length - 1).lng).toBeGreaterThan(180);
   });
 
   it('moveNear: after the view jumps more than 180°, the trail moves by 360° to the view, shape kept', () => {
@@ -140,7 +140,7 @@ describe('Trail decimation', () => {
     expect(t.toArray().at(-1)!.lng).toBeCloseTo(before.at(-1)!.lng - 360, 9);
     // Several turns of the world at once, and back: whole multiples of 360° (to rounding).
     expect(t.moveNear(900)).toBe(true);
-    expect(t.toArray()[0].lng - before[0].lng).toBeCloseTo(720, 9);
+    expect(t.pointAt(0).lng - before[0].lng).toBeCloseTo(720, 9);
     expect(t.moveNear(before.at(-1)!.lng)).toBe(true);
     t.toArray().forEach((q, i) => expect(q.lng).toBeCloseTo(before[i].lng, 9));
     // New points go on from the moved trail, continuously.
@@ -155,7 +155,7 @@ describe('Trail decimation', () => {
   it('places the first point near a given longitude (the map centre)', () => {
     const t = new Trail({ nearLngDeg: 180 });
     t.push(10, -179.5, 0);
-    expect(t.toArray()[0].lng).toBeCloseTo(180.5);
+    expect(t.pointAt(0).lng).toBeCloseTo(180.5);
   });
 
   it('derives the course from the motion when none is given', () => {

@@ -19,8 +19,11 @@ const step = fc.record({
   turnDeg: fc.oneof(fc.constant(0), fc.double({ min: -4, max: 4, noNaN: true })),
   /** Course given to push, or derived by the trail from the motion. */
   giveCourse: fc.boolean(),
-  /** Now and then the view jumps: moveNear to this longitude. */
-  jumpLngDeg: fc.option(fc.double({ min: -720, max: 720, noNaN: true }), { freq: 20 }),
+  /** Now and then (one step in 20) the view jumps: moveNear to this longitude. */
+  jumpLngDeg: fc.oneof(
+    { arbitrary: fc.constant(null), weight: 19 },
+    { arbitrary: fc.double({ min: -720, max: 720, noNaN: true }), weight: 1 },
+  ),
 });
 
 describe('Trail storage (Float64Array) vs the object-per-point Trail', () => {
