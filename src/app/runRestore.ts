@@ -7,11 +7,18 @@
  * checkpoint). A reload restores the last checkpoint and replays only the recorded commands after
  * it (none when the checkpoint was taken with the saved run, as on a small fleet).
  */
-import { buildWorld, validateScenario, type BuildOptions, type Scenario } from '../io/scenario';
+import {
+  buildWorld,
+  recordedRudderCommand,
+  validateScenario,
+  type BuildOptions,
+  type Scenario,
+} from '../io/scenario';
 import { scenarioShips } from '../io/trafficScenario';
 import type { LatLngDeg } from '../geo/geodesy';
 import { RoutePilot } from '../sim/autopilot/index';
-import { radToDeg } from '../sim/units';
+import { isEngineOrder } from '../sim/engine';
+import { degToRad, radToDeg } from '../sim/units';
 import type { World } from '../sim/world';
 import { restoreCheckpoint } from '../sim/worldCheckpoint';
 import {
@@ -86,9 +93,50 @@ export function restoredWorld(
   options: BuildOptions = {},
 ): World {
   const data = unpackCheckpoint(cp.data);
-  const world = buildWorld(withoutPilots(resumeScenario(recorded, cp.scenario, stepCount), options), options);
+  const built = withoutPilots(resumeScenario(recorded, cp.scenario, stepCount), options);
+  const world = buildWorld(built, options);
   restoreCheckpoint(world, data);
+  giveAtCheckpoint(world, built);
   return world;
+}
+
+/**
+ * Gives `world`, just restored, the commands `s` has at the checkpoint's own time that the
+ * checkpoint has not. A live command comes between two frames, recorded at the time the world is
+ * at; the session's save may have taken the checkpoint in that same gap, just before it. The
+ * schedule resumes after the checkpoint's time (World.importState), so such a command is given
+ * here, as the live run got it: at that step, before the next. The last one at that time per ship
+ * counts (a later one at the same time replaces it, as in World.setRudderCommand). Ships steered
+ * by a pilot are left out: their restored pilot gives its commands again.
+ */
+function giveAtCheckpoint(world: World, s: Scenario): void {
+  const eps = world.dtS * 1e-6;
+  const atCheckpoint = (c: { readonly atS: number }) => Math.abs(c.atS - world.tS) <= eps;
+  const lastAt = <T extends { readonly atS: number }>(list: readonly T[]): T | undefined => {
+    for (let k = list.length - 1; k >= 0; k--) if (atCheckpoint(list[k])) return list[k];
+    return undefined;
+  };
+  for (let i = 0; i < world.shipCount && i < s.ships.length; i++) {
+    const ship = s.ships[i];
+    const rudder = world.autopilot(i) ? undefined : lastAt(ship.rudderCommands);
+    if (rudder) {
+      const had = world.commandHistory(i).at(-1);
+      const deg = (rad: number) => recordedRudderCommand({ atS: 0, rad }).deg;
+      if (
+        !had ||
+        !atCheckpoint(had) ||
+        deg(had.rad) !== rudder.deg ||
+        deg(world.rudderCommandRad(i)) !== rudder.deg
+      )
+        world.setRudderCommand(i, degToRad(rudder.deg));
+    }
+    const engine = lastAt(ship.engineCommands ?? []);
+    if (engine && isEngineOrder(engine.order)) {
+      const had = world.engineHistory(i).at(-1);
+      if (!had || !atCheckpoint(had) || had.order !== engine.order || world.engineOrder(i) !== engine.order)
+        world.setEngineOrder(i, engine.order);
+    }
+  }
 }
 
 /**

@@ -25,12 +25,17 @@ export interface RunTail {
   readonly engine: readonly (readonly [number, number, EngineOrder])[];
 }
 
-/** Just after the time of step `n`: a command at exactly that time is in the checkpoint of step n. */
-const afterStepS = (n: number, dtS: number) => n * dtS + dtS * 1e-6;
+/**
+ * Just before the time of step `n`: the commands at exactly that time are kept too. A scheduled
+ * command at that time is in the checkpoint of step n (applied as the step ended), but a live one
+ * may not be: the save's timer and an input event can both come between two frames, the checkpoint
+ * taken first. The restore gives again only those the checkpoint has not (restoredWorld).
+ */
+const fromStepS = (n: number, dtS: number) => n * dtS - dtS * 1e-6;
 
-/** The tail of `world`'s run after step `fromStep`. */
+/** The tail of `world`'s run from step `fromStep` (its commands at that step's time included). */
 export function runTail(world: World, fromStep: number): RunTail {
-  const afterS = afterStepS(fromStep, world.dtS);
+  const afterS = fromStepS(fromStep, world.dtS);
   const rudder: [number, number, number][] = [];
   const engine: [number, number, EngineOrder][] = [];
   for (let i = 0; i < world.shipCount; i++) {
@@ -53,17 +58,19 @@ export function runTail(world: World, fromStep: number): RunTail {
 
 /**
  * The run to restore from checkpoint `cp` read back from the store: up to the tail's step with
- * its commands when the tail covers `cp` (it starts at or before the checkpoint and ends at or
- * after it), else the checkpoint's own step.
+ * its commands from the checkpoint's time on when the tail covers `cp` (it starts at or before the
+ * checkpoint and ends at or after it — at it: a command given after the checkpoint at its step),
+ * else the checkpoint's own step. (A tail of an earlier build has no command at its first step's
+ * time: it is read alike.)
  */
 export function runToRestore(
   cp: RunCheckpoint,
   tail: RunTail | undefined,
 ): { scenario: Scenario; stepCount: number } {
   const base = recordedAtCheckpoint(cp);
-  if (!tail || tail.fromStep > cp.stepCount || tail.stepCount <= cp.stepCount)
+  if (!tail || tail.fromStep > cp.stepCount || tail.stepCount < cp.stepCount)
     return { scenario: base, stepCount: cp.stepCount };
-  const afterS = afterStepS(cp.stepCount, base.dtS);
+  const afterS = fromStepS(cp.stepCount, base.dtS);
   const rudder = new Map<number, { atS: number; deg: number }[]>();
   for (const [i, atS, deg] of tail.rudder)
     if (atS > afterS) (rudder.get(i) ?? rudder.set(i, []).get(i)!).push({ atS, deg });

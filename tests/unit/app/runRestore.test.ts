@@ -121,6 +121,18 @@ describe('restoring the page run from a checkpoint', () => {
     expect(b.rudderCommandRad(0)).toBe(a.rudderCommandRad(0));
   });
 
+  it('localStorage: a recorded run newer than its checkpoint keeps a command given just after it, at its step', () => {
+    const live = buildWorld(own);
+    drive(live, 2000);
+    const cp = takeRunCheckpoint(live, own, false, 0);
+    live.setRudderCommand(0, degToRad(-10));
+    drive(live, 3500);
+    const restored = restoredWorld(cp, recordedScenario(own, live), 3500);
+    while (restored.stepCount < 3500) restored.step();
+    expect([...restored.state(0)]).toEqual([...live.state(0)]);
+    expect(recordedScenario(own, restored)).toEqual(recordedScenario(own, live));
+  });
+
   it('resumeScenario keeps only the later scheduled commands of the run’s own scenario', () => {
     const a = buildWorld(own);
     drive(a, 4000);

@@ -80,6 +80,50 @@ describe('runTail: a reload comes back where the run was, not at its last stored
     expect(runToRestore(cp, { ...runTail(live, 2000), stepCount: 2900 }).stepCount).toBe(3000);
   });
 
+  it('a command given after the checkpoint at its very step (same gap between frames) is replayed, once', () => {
+    const live = buildWorld(file);
+    drive(live, 2000);
+    const cp = takeRunCheckpoint(live, file, false, 0);
+    // After the save's checkpoint, before the next frame: recorded at the checkpoint's time.
+    live.setRudderCommand(0, degToRad(-10));
+    live.setEngineOrder(0, 'slow_ahead');
+    drive(live, 3000);
+    const tail = runTail(live, cp.stepCount);
+    expect(tail.rudder).toContainEqual([0, 100, -10]);
+    expect(tail.engine).toContainEqual([0, 100, 'slow_ahead']);
+    const run = runToRestore(cp, parseRunTail(JSON.parse(JSON.stringify(tail))));
+    const restored = restoredWorld(cp, run.scenario, run.stepCount);
+    while (restored.stepCount < run.stepCount) restored.step();
+    expect(bits(restored)).toEqual(bits(live));
+    expect(restored.commandHistory(0)).toEqual(live.commandHistory(0));
+    expect(restored.engineHistory(0)).toEqual(live.engineHistory(0));
+    // A command the checkpoint already has (given before it) is not given twice.
+    const before = buildWorld(file);
+    drive(before, 2000);
+    before.setRudderCommand(0, degToRad(-10));
+    const cp2 = takeRunCheckpoint(before, file, false, 0);
+    drive(before, 2400);
+    const run2 = runToRestore(cp2, runTail(before, cp2.stepCount));
+    const again = restoredWorld(cp2, run2.scenario, run2.stepCount);
+    while (again.stepCount < run2.stepCount) again.step();
+    expect(bits(again)).toEqual(bits(before));
+    expect(again.commandHistory(0)).toEqual(before.commandHistory(0));
+  });
+
+  it('paused: a command after the checkpoint at the same step is kept by a tail that ends there', () => {
+    const live = buildWorld(file);
+    drive(live, 2000);
+    const cp = takeRunCheckpoint(live, file, false, 0);
+    live.setRudderCommand(0, degToRad(30));
+    const run = runToRestore(cp, runTail(live, cp.stepCount));
+    expect(run.stepCount).toBe(2000);
+    const restored = restoredWorld(cp, run.scenario, run.stepCount);
+    expect(restored.rudderCommandRad(0)).toBe(live.rudderCommandRad(0));
+    drive(live, 2600);
+    while (restored.stepCount < 2600) restored.step();
+    expect(bits(restored)).toEqual(bits(live));
+  });
+
   it('parseRunTail refuses what is not a tail', () => {
     expect(parseRunTail(null)).toBeUndefined();
     expect(parseRunTail({ fromStep: 1, stepCount: 2, rudder: [[0, 1]], engine: [] })).toBeUndefined();

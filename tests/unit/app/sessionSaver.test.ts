@@ -1,9 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { takeRunCheckpoint, type RunCheckpoint } from '../../../src/app/runRestore';
+import { restoredWorld, takeRunCheckpoint, type RunCheckpoint } from '../../../src/app/runRestore';
 import type { RunStore } from '../../../src/app/runStore';
 import { loadSession } from '../../../src/app/session';
 import { SessionSaver, type SessionRun } from '../../../src/app/sessionSaver';
+import { runToRestore } from '../../../src/app/runTail';
 import { buildWorld, recordedScenario, validateScenario } from '../../../src/io/scenario';
+import { degToRad } from '../../../src/sim/units';
 import type { World } from '../../../src/sim/world';
 
 const own = validateScenario({
@@ -165,5 +167,44 @@ describe('SessionSaver', () => {
     saver.save({}, 1, runOf(w));
     expect(notices).toHaveLength(1);
     expect(m.puts).toHaveLength(1);
+  });
+
+  it('a command given after a save at the same step (same gap between frames) is not lost on reload', async () => {
+    // The page's save timer and the form's input event can both come between two frames: the
+    // checkpoint is taken at step n, then the command arrives, recorded at n·dtS but not in it.
+    const storage = memoryStorage();
+    const m = memoryStore();
+    let now = 0;
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.resolve(m.store),
+      key: 'page-1',
+      notify: () => {},
+      now: () => now,
+    });
+    await settle();
+    const live = buildWorld(own);
+    const run = runOf(live);
+    live.steps(2208);
+    saver.save({}, 50, run);
+    await settle(); // the write of step 2208 has finished: the next tail starts there
+    live.setRudderCommand(0, degToRad(-10));
+    live.setEngineOrder(0, 'half_ahead');
+    live.steps(1417);
+    // The timer a little early: the last checkpoint is kept; the leaving write never finishes.
+    now = 1999;
+    saver.save({}, 50, run);
+    expect(m.puts.map((p) => p.stepCount)).toEqual([2208]);
+    const s = loadSession(storage)!;
+    expect(s.stored!.tail).toMatchObject({ fromStep: 2208, stepCount: 3625 });
+    const cp = await m.store.get('page-1');
+    const back = runToRestore(cp, s.stored!.tail);
+    expect(back.stepCount).toBe(3625);
+    const restored = restoredWorld(cp, back.scenario, back.stepCount);
+    while (restored.stepCount < back.stepCount) restored.step();
+    expect([...restored.state(0)]).toEqual([...live.state(0)]);
+    expect(restored.snapshot().ships[0].headingDeg).toBe(live.snapshot().ships[0].headingDeg);
+    expect(restored.engineOrder(0)).toBe('half_ahead');
+    expect(recordedScenario(own, restored)).toEqual(recordedScenario(own, live));
   });
 });
