@@ -99,7 +99,10 @@ export class TrailCanvasLayer {
     t.drawnTo = to;
   }
 
-  /** `t`'s path changed other than at its end (thinned, moved by 360°): redraw in the next frame. */
+  /**
+   * `t`'s path changed other than at its end (thinned, moved by 360°): redraw at the end of this map
+   * update (flush), or else in the next frame.
+   */
   rebuild(t: DrawnTrail): void {
     if (this.trails.has(t)) this.requestRedraw();
   }
