@@ -12,6 +12,7 @@
  * the Maps library has loaded.
  */
 import { frameSlot } from '../../frame/frameSlot';
+import { NextFrame } from '../../frame/nextFrame';
 import { fitCanvas } from '../fitCanvas';
 import type { TrafficPainter } from '../traffic/trafficPainter';
 import type { MapViewport } from '../traffic/webMercator';
@@ -44,7 +45,6 @@ export function createGoogleTrafficOverlay(
   };
 
   let lastDrawMs = -Infinity;
-  let redrawFrame = 0;
 
   class TrafficOverlay extends libs.maps.OverlayView {
     private canvas: HTMLCanvasElement | null = null;
@@ -85,26 +85,22 @@ export function createGoogleTrafficOverlay(
 
   const overlay = new TrafficOverlay();
   overlay.setMap(map);
+  const nextFrame = new NextFrame(() => redraw());
   // A new snapshot is drawn only when it changes the picture; Google calls draw() on view changes.
   const redraw = (): void => {
     if (!painter.changedSinceDraw(viewport(), performance.now() - lastDrawMs)) return;
     if (frameSlot.take('traffic')) overlay.draw();
-    else if (!redrawFrame)
-      redrawFrame = requestAnimationFrame(() => {
-        redrawFrame = 0;
-        redraw();
-      });
+    else nextFrame.request();
   };
   return {
     viewport,
     redraw,
     drawNow: () => {
-      if (redrawFrame) cancelAnimationFrame(redrawFrame);
-      redrawFrame = 0;
+      nextFrame.cancel();
       overlay.draw();
     },
     destroy: () => {
-      if (redrawFrame) cancelAnimationFrame(redrawFrame);
+      nextFrame.cancel();
       overlay.setMap(null);
     },
   };

@@ -16,6 +16,7 @@
 import L from 'leaflet';
 
 import { frameSlot } from '../../frame/frameSlot';
+import { NextFrame } from '../../frame/nextFrame';
 import { fitCanvas } from '../fitCanvas';
 import type { TrafficPainter } from '../traffic/trafficPainter';
 import type { MapViewport } from '../traffic/webMercator';
@@ -30,7 +31,7 @@ export class TrafficCanvasLayer {
   private readonly eventsCtx: CanvasRenderingContext2D | null;
   private readonly onMove = () => this.redraw();
   private lastDrawMs = -Infinity;
-  private redrawFrame = 0;
+  private readonly nextFrame = new NextFrame(() => this.redrawIfChanged());
   /** Draws so far (for tests and the bench). */
   draws = 0;
 
@@ -74,11 +75,7 @@ export class TrafficCanvasLayer {
 
   /** Redraws in the next animation frame (once, however often asked; sooner if a redraw comes first). */
   requestRedraw(): void {
-    if (this.redrawFrame) return;
-    this.redrawFrame = requestAnimationFrame(() => {
-      this.redrawFrame = 0;
-      this.redrawIfChanged();
-    });
+    this.nextFrame.request();
   }
 
   redraw(): void {
@@ -119,7 +116,7 @@ export class TrafficCanvasLayer {
 
   destroy(): void {
     this.map.off('move zoom resize viewreset zoomend', this.onMove);
-    if (this.redrawFrame) cancelAnimationFrame(this.redrawFrame);
+    this.nextFrame.cancel();
     this.canvas.remove();
   }
 }

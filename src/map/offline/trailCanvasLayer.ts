@@ -27,6 +27,7 @@
 import L from 'leaflet';
 
 import { fitCanvas } from '../fitCanvas';
+import { NextFrame } from '../../frame/nextFrame';
 import type { TrailPath } from '../trail';
 import { mercatorY, worldSizePx } from '../traffic/webMercator';
 
@@ -50,7 +51,7 @@ export class TrailCanvasLayer {
   private readonly trails = new Set<DrawnTrail>();
   private readonly onMove = () => this.redrawIfMoved();
   private readonly onZoomAnim = (e: L.ZoomAnimEvent) => this.animateZoom(e);
-  private redrawFrame = 0;
+  private readonly nextFrame = new NextFrame(() => this.redraw());
   // The view of the last full redraw (the one the canvas shows): the world's size in px, where its
   // origin falls in container px, the canvas's CSS size, and the lat/lng of its top-left corner.
   private scale = 0;
@@ -94,7 +95,7 @@ export class TrailCanvasLayer {
   extend(t: DrawnTrail): void {
     const to = t.path.length - 2;
     // A full redraw is coming (it draws everything), or the path shrank (thinned: rebuilt then).
-    if (this.redrawFrame || to <= t.drawnTo) return;
+    if (this.nextFrame.pending || to <= t.drawnTo) return;
     this.stroke(t, Math.max(0, t.drawnTo), to);
     t.drawnTo = to;
   }
@@ -109,23 +110,16 @@ export class TrailCanvasLayer {
 
   /** Does now the redraw asked for the next frame, if any (the end of a map update). */
   flush(): void {
-    if (this.redrawFrame) this.redraw();
+    if (this.nextFrame.pending) this.redraw();
   }
 
   /** Redraws in the next animation frame (once, however often asked; sooner if a redraw comes first). */
   requestRedraw(): void {
-    if (this.redrawFrame) return;
-    this.redrawFrame = requestAnimationFrame(() => {
-      this.redrawFrame = 0;
-      this.redraw();
-    });
+    this.nextFrame.request();
   }
 
   redraw(): void {
-    if (this.redrawFrame) {
-      cancelAnimationFrame(this.redrawFrame);
-      this.redrawFrame = 0;
-    }
+    this.nextFrame.cancel();
     const ctx = this.ctx;
     if (!ctx) return;
     const size = this.map.getSize();
@@ -163,8 +157,8 @@ export class TrailCanvasLayer {
     const origin = this.map.getPixelOrigin();
     const same =
       !this.scaled &&
-      !this.redrawFrame &&
-      worldSizePx(this.map.getZoom()) === this.scale &&
+      !this.nextFrame.pending &&
+      this.map.getZoom() === this.zoom &&
       -origin.x - topLeft.x === this.offX &&
       -origin.y - topLeft.y === this.offY &&
       size.x === this.widthPx &&
@@ -217,7 +211,7 @@ export class TrailCanvasLayer {
   destroy(): void {
     this.map.off('move zoom resize viewreset zoomend', this.onMove);
     this.map.off('zoomanim', this.onZoomAnim);
-    if (this.redrawFrame) cancelAnimationFrame(this.redrawFrame);
+    this.nextFrame.cancel();
     this.canvas.remove();
   }
 }
