@@ -1,15 +1,11 @@
 import { validateScenario, type Scenario } from '../../../src/io/scenario';
+import { vlccFileShip } from '../../scenarioFiles';
 
-/** A Nomoto VLCC off Singapore heading 080° (a file's ship, without commands). */
-export const NOMOTO_SHIP = {
+/** The seed paper's Nomoto VLCC off Singapore heading 080° (a file's ship; give it its commands). */
+export const NOMOTO_SHIP = vlccFileShip({
   name: 'Nomoto',
-  model: { type: 'nomoto', kPrime: 1.4, tPrime: 2.9 },
-  lengthM: 320,
-  breadthM: 58,
-  speedKn: 15.5,
-  rudder: { rateDegPerS: 1.76, maxDeg: 35 },
   start: { latDeg: 1.2, lngDeg: 103.7, headingDeg: 80 },
-};
+});
 
 /** An MMG KVLCC2 0.01° north of NOMOTO_SHIP, heading north (a file's ship, without commands). */
 export const KVLCC2_SHIP = {
