@@ -8,7 +8,7 @@ import { World } from '../src/sim/world';
 import { NomotoModel } from '../src/sim/nomoto';
 import { createMmgModel } from '../src/sim/presets/index';
 import type { ShipModel, ShipSpec } from '../src/sim/ship';
-import { degToRad, knToMps } from '../src/sim/units';
+import { degToRad, knToMps } from '../src/units/units';
 import { offsetRad } from '../src/geo/spherical';
 import { routePilotFor, type Waypoint } from '../src/sim/autopilot/index';
 import { bestSecondsPerCall, type BenchRow } from './harness';

@@ -6,8 +6,8 @@
  * checkpoint of 1 000- and 5 000-ship traffic fleets, before and after packing it (benchFleet).
  * Call `benchCheckpoint()` from bench/run.ts.
  */
-import { ReplayIndex } from '../src/app/replayIndex';
-import { recordedAtCheckpoint, restoredWorld, takeRunCheckpoint } from '../src/app/runRestore';
+import { ReplayIndex } from '../src/app/replay/replayIndex';
+import { recordedAtCheckpoint, restoredWorld, takeRunCheckpoint } from '../src/app/persist/runRestore';
 import { packCheckpoint, packedByteLength } from '../src/sim/packedCheckpoint';
 import { buildWorld, validateScenario, type Scenario } from '../src/io/scenario';
 import {

@@ -6,7 +6,7 @@
 import { World } from '../src/sim/world';
 import { createMmgModel } from '../src/sim/presets/index';
 import { IDX_EAST, IDX_NORTH, type ShipSpec } from '../src/sim/ship';
-import { degToRad, knToMps } from '../src/sim/units';
+import { degToRad, knToMps } from '../src/units/units';
 import { bestCpuSecondsPerCall, bestSecondsPerCall, type BenchRow } from './harness';
 
 const DURATION_S = 1000;

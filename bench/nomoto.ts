@@ -7,7 +7,7 @@ import { World } from '../src/sim/world';
 import { NomotoModel } from '../src/sim/nomoto';
 import type { ShipSpec } from '../src/sim/ship';
 import { clampCommand } from '../src/sim/rudder';
-import { degToRad, knToMps } from '../src/sim/units';
+import { degToRad, knToMps } from '../src/units/units';
 import { bestCpuSecondsPerCall, type BenchRow } from './harness';
 import { NomotoSoaReference } from './nomotoReference';
 

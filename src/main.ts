@@ -3,53 +3,53 @@
  * wires inputs to the controller as commands, and starts the frame loop.
  */
 import './ui/layout.css';
-import { Controller, INVALID_INPUTS_MESSAGE, type RunState } from './app/controller';
-import { clearSavedRun, loadSession } from './app/session';
-import { pilotRouteDeg, restoreRun, type RestoreInfo } from './app/runRestore';
-import { runToRestore } from './app/runTail';
-import { openRunStore } from './app/runStore';
-import { SessionSaver, newSessionKey, type SaveStats } from './app/sessionSaver';
+import { Controller, INVALID_INPUTS_MESSAGE, type RunState } from './app/run/controller';
+import { clearSavedRun, loadSession } from './app/persist/session';
+import { pilotRouteDeg, restoreRun, type RestoreInfo } from './app/persist/runRestore';
+import { runToRestore } from './app/persist/runTail';
+import { openRunStore } from './app/persist/runStore';
+import { SessionSaver, newSessionKey, type SaveStats } from './app/persist/sessionSaver';
 
 import { createCharts } from './charts/chartsPanel';
 import { scenarioToJson, ScenarioError } from './io/scenario';
 import { PROGRESS_FROM_BYTES, loadScenarioFile, progressText } from './io/scenarioLoadClient';
-import { initialCommandDeg, showInForm } from './app/loadedScenario';
+import { initialCommandDeg, showInForm } from './app/form/loadedScenario';
 import { mountUndoBar } from './ui/undoBar';
 import type { MapView } from './map/mapView';
 import { createMapView, switchMapView, type MapViewResult } from './map/provider';
 import { nullMapView } from './map/nullMapView';
-import { mountControls } from './ui/controlsPanel';
-import { mountInputPanel } from './ui/inputPanel';
+import { mountControls } from './ui/controls/controlsPanel';
+import { mountInputPanel } from './ui/form/inputPanel';
 import { showMapNotice } from './ui/mapNotice';
 import { mountReadouts } from './ui/readouts';
 import { mountSettingsPanel, loadMapSettings, loadNmeaUrl, type MapSettings } from './ui/settingsPanel';
-import { mountNmeaPageLink } from './app/nmeaPageLink';
+import { mountNmeaPageLink } from './app/nmea/nmeaPageLink';
 import { mountNmeaStatus } from './ui/nmeaStatus';
 import { mountShareLinkButton } from './ui/shareLinkButton';
-import { openSharedScenario } from './app/sharedScenario';
+import { openSharedScenario } from './app/load/sharedScenario';
 import { mountImportButtons } from './ui/importButtons';
 import { boundsOfPoints, withMinSpan } from './map/traffic/bounds';
-import { importAisTraffic, importGpxRoute } from './app/fileImports';
+import { importAisTraffic, importGpxRoute } from './app/load/fileImports';
 import { mountToolbar } from './ui/toolbar';
 import { downloadBlob, downloadText } from './ui/download';
 import { chartCsv } from './io/export/chartCsv';
-import { mountFleetList } from './ui/fleetList';
-import { mountTrialPanel } from './ui/trialPanel';
-import { mountTrafficView } from './app/trafficView';
-import { clickedStartOnLand } from './app/startOnLand';
-import type { KeptRun } from './app/lateLandCheck';
-import { LateLand } from './app/lateLandPage';
-import { LAND_UNCHECKED } from './app/lateLandAnswer';
-import { mountTrafficPanels } from './ui/trafficPanels';
+import { mountFleetList } from './ui/form/fleetList';
+import { mountTrialPanel } from './ui/trials/trialPanel';
+import { mountTrafficView } from './app/traffic/trafficView';
+import { clickedStartOnLand } from './app/land/startOnLand';
+import type { KeptRun } from './app/land/lateLandCheck';
+import { LateLand } from './app/land/lateLandPage';
+import { LAND_UNCHECKED } from './app/land/lateLandAnswer';
+import { mountTrafficPanels } from './ui/traffic/trafficPanels';
 import { isOwnShip } from './sim/snapshotAccess';
 import type { WorldSnapshot } from './sim/ship';
 import { mountAutopilotPanel } from './ui/autopilotPanel';
-import { createReplay, replaySource } from './app/replay';
+import { createReplay, replaySource } from './app/replay/replay';
 import { mountReplayTimeline } from './ui/replayTimeline';
 import type { Scenario } from './io/scenario';
 import type { MapAnnotation } from './map/mapView';
 import { mountEnvironmentPage } from './ui/environmentPage';
-import { keepEnvironmentAcrossReload } from './app/environmentSettings';
+import { keepEnvironmentAcrossReload } from './app/form/environmentSettings';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
@@ -100,11 +100,11 @@ const controller = new Controller({
   },
 });
 
-// The own ship's autopilot (issue 9.2): heading hold, a route drawn on the map, off.
+// The own ship's autopilot: heading hold, a route drawn on the map, off.
 let routeAnnotations: MapAnnotation[] = [];
 const autopilotBox = document.createElement('div');
 $('readouts').after(autopilotBox);
-// Engine telegraph and environment (issue 11): ui/environmentPage.ts.
+// Engine telegraph and environment: ui/environmentPage.ts.
 const environmentBox = document.createElement('div');
 $('readouts').after(environmentBox);
 const environmentPage = mountEnvironmentPage(environmentBox, controller);
@@ -123,7 +123,7 @@ const autopilot = mountAutopilotPanel(autopilotBox, {
 });
 window.setInterval(() => autopilot.update(controller.state !== 'idle', controller.autopilotStatus()), 250);
 
-// Replay with a timeline (issue 12.6): the run so far, or the loaded file.
+// Replay with a timeline: the run so far, or the loaded file.
 let loadedScenario: Scenario | null = null;
 const replayBox = document.createElement('div');
 autopilotBox.after(replayBox);
@@ -139,7 +139,7 @@ const replay = createReplay({
 const replayPanel = mountReplayTimeline(replayBox, replay.handlers);
 window.setInterval(() => replayPanel.update(replay.tick()), 100);
 
-// Imports (issue 12.7): a GPX route for the autopilot; AIS CSV tracks replayed as traffic.
+// Imports: a GPX route for the autopilot; AIS CSV tracks replayed as traffic.
 const importsBox = document.createElement('div');
 autopilotBox.after(importsBox);
 mountImportButtons(importsBox, {
@@ -262,7 +262,7 @@ const lateLand = new LateLand({
   notify,
 });
 
-// Share links (issue 12.5): "Copy link" packs what Save scenario writes; opening one loads it
+// Share links: "Copy link" packs what Save scenario writes; opening one loads it
 // through the file loader once the map (and any restored run) is up.
 const shareBox = document.createElement('div');
 $('toolbar').after(shareBox);
@@ -373,7 +373,7 @@ function mapOptions(s: MapSettings) {
   return { ...s, center, zoom: 14, onReplaced: attachMap };
 }
 
-// NMEA 0183 / AIS out to the bridge (issue 12.2): off unless Settings or ?nmea= gives an address.
+// NMEA 0183 / AIS out to the bridge: off unless Settings or ?nmea= gives an address.
 const nmea = mountNmeaPageLink({
   light: mountNmeaStatus($('settings').parentElement ?? document.body),
   snapshot: () => controller.currentSnapshot,
@@ -471,7 +471,7 @@ const trials = mountTrialPanel($('trials'), {
 });
 
 // The session: texts in localStorage, the run's checkpoint in IndexedDB under this page's key
-// (app/sessionSaver.ts; localStorage alone, said once, where IndexedDB cannot be used).
+// (app/persist/sessionSaver.ts; localStorage alone, said once, where IndexedDB cannot be used).
 const sessionSaver = new SessionSaver({
   storage: localStorage,
   store: runStore,
@@ -517,9 +517,9 @@ declare global {
       trialResult(): ReturnType<typeof trials.lastResult>;
       /** How the last reload restored the run (runRestore.ts), or null. */
       restoreInfo(): RestoreInfo | null;
-      /** What the session's last save did (app/sessionSaver.ts). */
+      /** What the session's last save did (app/persist/sessionSaver.ts). */
       sessionSave(): SaveStats;
-      /** The replay timeline's figures (app/replay.ts). */
+      /** The replay timeline's figures (app/replay/replay.ts). */
       replay(): ReturnType<typeof replay.stats>;
       ktFit(): ReturnType<typeof trials.lastFit>;
       /** Track CSV rows the run holds (bench:page --long). */
@@ -545,7 +545,7 @@ window.__mts = {
   recordedRows: () => controller.recordedRows(),
 };
 
-// The page at traffic scale (issue 9.5): Traffic table, Alarms, Selected ships, Generate traffic.
+// The page at traffic scale: Traffic table, Alarms, Selected ships, Generate traffic.
 const trafficStrip = document.createElement('div');
 $('map').after(trafficStrip);
 const trafficSide = document.createElement('div');

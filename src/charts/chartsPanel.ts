@@ -80,7 +80,7 @@ export interface ChartsPanelOptions {
   /** Initial time span. Default "window". */
   readonly span?: TimeSpan;
   /**
-   * The chart export (issue 12.4), given by the page: the CSV writer (io/export/chartCsv.ts) and
+   * The chart export, given by the page: the CSV writer (io/export/chartCsv.ts) and
    * the file download (ui/download.ts). Without it the charts have no PNG/CSV buttons.
    */
   readonly exports?: {
@@ -205,7 +205,7 @@ export function createCharts(container: HTMLElement, options: ChartsPanelOptions
     canvas.setAttribute('aria-label', `${title} chart`);
     canvas.textContent = `${title}: a line per ship; the current values are in the Current values panel.`;
     box.append(canvas);
-    // Export buttons (issue 12.4): the picture and the numbers behind it.
+    // Export buttons: the picture and the numbers behind it.
     const bar = document.createElement('div');
     bar.hidden = !options.exports;
     bar.className = 'mts-chart-export';

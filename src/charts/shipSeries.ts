@@ -5,7 +5,7 @@
  * and the history's min/max decimation never mixes 359° with 1°.
  */
 import type { ShipSnapshot } from '../sim/ship';
-import { wrapDeg180 } from '../sim/units';
+import { wrapDeg180 } from '../units/units';
 import { SeriesStore } from './ringBuffer';
 
 /** Column of the unwrapped heading, degrees (continuous; may leave [0, 360)). */

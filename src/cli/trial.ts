@@ -17,7 +17,7 @@
 import { toShipSpec, toWorldEnvironment, validateScenario, type Scenario } from '../io/scenario';
 import { identifyKT } from '../sim/identify';
 import { runStoppingTrial, runTurningTrial, runZigzagTrial, type MutableTrack } from '../sim/trials/index';
-import { mpsToKn } from '../sim/units';
+import { mpsToKn } from '../units/units';
 import { UsageError, numberFlag, parseArgs } from './args';
 import { readScenarioFile, runCli } from './cliCommon';
 import { MAX_DT_S, MIN_DT_S } from '../io/scenarioLimits';

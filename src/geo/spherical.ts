@@ -12,7 +12,7 @@
  * of Google's functions for the Geodesy interface.
  */
 import type { Geodesy, LatLngDeg } from './geodesy';
-import { degToRad, radToDeg } from '../sim/units';
+import { degToRad, radToDeg } from '../units/units';
 
 export const EARTH_RADIUS_M = 6378137;
 

@@ -4,9 +4,15 @@
  * of S on QWERTY, AZERTY and Dvorak alike.
  *
  * Rudder sign (DESIGN.md): positive = starboard. Steps are in degrees; the step size is a setting
- * (DEFAULT_KEY_STEP_DEG in app/defaults.ts), Shift gives the fine step (FINE_STEP_DEG).
+ * (DEFAULT_KEY_STEP_DEG below), Shift gives the fine step (FINE_STEP_DEG).
  */
-import { FINE_STEP_DEG } from '../app/defaults';
+
+/** Keyboard rudder step (Controls panel "Keyboard step (°)"): default and accepted range, °. */
+export const DEFAULT_KEY_STEP_DEG = 5;
+export const KEY_STEP_MIN_DEG = 0.5;
+export const KEY_STEP_MAX_DEG = 35;
+/** Shift + a step key, °. */
+export const FINE_STEP_DEG = 1;
 
 export type KeyAction =
   | 'portStep'
@@ -113,7 +119,7 @@ export function bindingsByAction(
 /**
  * The rudder command a rudder action asks for, degrees (hard over is ±maxDeg, the ship's own
  * limit); null for an action that is not a rudder action. Not clamped: the ship clamps each
- * command once (app/helm.ts). Pure, so the table's meaning is testable without a DOM.
+ * command once (app/run/helm.ts). Pure, so the table's meaning is testable without a DOM.
  */
 export function rudderAfterAction(
   action: KeyAction,

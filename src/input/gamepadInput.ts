@@ -9,8 +9,8 @@
  * keyboard still steers — and `onDisconnect` reports the held command; when a controller with the
  * same id comes back it steers again without a reload.
  */
-import { maySteer, type SimCommands } from '../app/commands';
-import { DEFAULT_KEY_STEP_DEG } from '../app/defaults';
+import { maySteer, type SimCommands } from '../app/run/commands';
+import { DEFAULT_KEY_STEP_DEG } from './bindings';
 
 import { loadMapping, saveMapping, type GamepadMapping, type KeyValueStorage } from './gamepadMapping';
 import { FRESH_MEMORY, steerFrame, type SteeringMemory, type SteeringResult } from './gamepadSteering';

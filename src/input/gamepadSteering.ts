@@ -67,7 +67,7 @@ export function steerFrame(
       command = axisCommandDeg;
       lastAxisDeg = axisCommandDeg;
     }
-    // Not clamped here: the ship clamps each command once against its own limit (app/helm.ts).
+    // Not clamped here: the ship clamps each command once against its own limit (app/run/helm.ts).
     if (edge(m.buttons.portStep)) command = (command ?? currentDeg) - stepDeg;
     if (edge(m.buttons.starboardStep)) command = (command ?? currentDeg) + stepDeg;
   } else {

@@ -5,7 +5,7 @@
  *     joystick's throttle slider or a stick axis;
  *   - pedal: a pedal resting at one end (a G29's pedals read +1 released, −1 pressed) gives
  *     Stop released … Full Ahead pressed home (astern needs the keyboard or the telegraph).
- * `throttleValue` turns the raw axis into −1…+1 (app/telegraph.ts picks the notch); a missing or
+ * `throttleValue` turns the raw axis into −1…+1 (app/run/telegraph.ts picks the notch); a missing or
  * non-finite axis reads as null (nothing is ordered), never as full power.
  */
 import type { KeyValueStorage } from './gamepadMapping';

@@ -10,8 +10,8 @@
  *   stopPropagation; the listener is in the capture phase on the target (window), so a map's own
  *   keyboard panning on its container never sees the steering keys.
  */
-import { maySteer, type SimCommands } from '../app/commands';
-import { DEFAULT_KEY_STEP_DEG } from '../app/defaults';
+import { maySteer, type SimCommands } from '../app/run/commands';
+import { DEFAULT_KEY_STEP_DEG } from './bindings';
 
 import {
   KEY_BINDINGS,

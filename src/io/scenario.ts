@@ -9,7 +9,7 @@ import { RecordedTrackModel } from '../sim/recordedTrack';
 import { createMmgModel } from '../sim/presets/index';
 import type { ShipModel, ShipSpec } from '../sim/ship';
 import { ParameterError } from '../sim/validation';
-import { degToRad, knToMps, mpsToKn, radToDeg } from '../sim/units';
+import { degToRad, knToMps, mpsToKn, radToDeg } from '../units/units';
 import { PointCurrent, UniformCurrent, type CurrentField } from '../sim/current';
 import { WindField } from '../sim/wind';
 import type { EngineOrder } from '../sim/engine';
@@ -150,7 +150,7 @@ export function createShipModel(ship: ScenarioShip, path = 'ship'): ShipModel {
           speedMps: knToMps(ship.speedKn),
         });
       case 'recorded': {
-        // --- recorded ships (issue 12.7): the track from the ship's start on ---
+        // --- recorded ships: the track from the ship's start on ---
         const first = m.track[0];
         if (
           Math.abs(first.latDeg - ship.start.latDeg) > 1e-9 ||

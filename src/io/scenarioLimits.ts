@@ -3,6 +3,8 @@
  * and the CLI all read them here, and every message that refuses a value names the limit.
  */
 
+/** The largest `rudder.maxDeg` a scenario may give, ° (a rudder beyond it is absurd). */
+export const RUDDER_LIMIT_CAP_DEG = 70;
 /** Longest scenario or ship name, characters (a name is repeated in every CSV row). */
 export const MAX_NAME_LENGTH = 200;
 /** Most ships in one scenario file (the page's traffic table is tested at 5 000). */
@@ -35,11 +37,11 @@ export const MAX_ABS_LNG_DEG = 180;
 export const MAX_CURRENT_DRIFT_KN = 10;
 /** Strongest mean wind and largest gust, kn (beyond any wind a ship sails in). */
 export const MAX_WIND_KN = 100;
-/** Most ships one scenario file's `"traffic"` may generate (the CLI's scale; issue 10 runs 10 000). */
+/** Most ships one scenario file's `"traffic"` may generate (the CLI's scale; it is tested with 10 000). */
 export const MAX_TRAFFIC_SHIPS = 20_000;
 /**
  * Most ships the page's Generate traffic form makes: the page is built and measured for 5 000
- * ships at once (issue 10: table, canvas, encounter worker); larger fleets run from a file or the CLI.
+ * ships at once (the table, the canvas and the encounter worker are tested at that size); larger fleets run from a file or the CLI.
  */
 export const MAX_PAGE_TRAFFIC_SHIPS = 5_000;
 /** Widest traffic lane, m. */

@@ -5,7 +5,7 @@
  * Each problem is `path: reason` with the file's own field names.
  */
 import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/engine';
-import { knToMps } from '../sim/units';
+import { knToMps } from '../units/units';
 import { MAX_BREADTH_TO_LENGTH } from './scenarioLimits';
 import type { Scenario } from './scenarioSchema';
 

@@ -8,7 +8,9 @@ import { z } from 'zod';
 import { ENGINE_ORDERS, engineOrderError } from '../sim/engine';
 import { MMG_PRESET_NAMES } from '../sim/presets/index';
 import * as L from './scenarioLimits';
-import { DEFAULT_DT_S, DEFAULT_MAX_RUDDER_DEG, RUDDER_LIMIT_CAP_DEG } from '../app/defaults';
+import { DEFAULT_DT_S } from '../sim/world';
+import { DEFAULT_MAX_RUDDER_DEG } from '../sim/rudder';
+import { RUDDER_LIMIT_CAP_DEG } from './scenarioLimits';
 import { encountersSchema, trafficSchema } from './trafficSchema';
 
 const finite = (what = 'must be a finite number') => z.number({ error: what }).refine(Number.isFinite, what);
@@ -87,7 +89,7 @@ export const mmgModelSchema = z
     message: 'give exactly one of "preset" or "params"',
   });
 
-// --- Recorded ships (issue 12.7; sim/recordedTrack.ts, io/import/aisScenario.ts): a ship that
+// --- Recorded ships (sim/recordedTrack.ts, io/import/aisScenario.ts): a ship that
 // replays a recorded track (e.g. AIS reports) instead of answering a rudder. ---
 export const trackPointSchema = z
   .object({
@@ -134,7 +136,7 @@ export const rudderCommandSchema = z
   })
   .strict();
 
-// --- Environment and engine orders (issue 11; DESIGN.md "Environment"): current set = where the
+// --- Environment and engine orders (DESIGN.md "Environment"): current set = where the
 // water flows TO, wind from = where it blows FROM, degrees clockwise from true north. ---
 const driftKn = finite()
   .gte(0, 'must be ≥ 0')
@@ -200,7 +202,7 @@ export const engineCommandSchema = z
   })
   .strict();
 // --- end environment and engine orders ---
-// --- Autopilot (issue 9.2; src/sim/autopilot): per ship, optional --------------------------------
+// --- Autopilot (src/sim/autopilot): per ship, optional --------------------------------
 export const waypointSchema = z
   .object({
     latDeg: latDeg(),

@@ -9,7 +9,7 @@ import { generateTraffic, type GeneratedShip, type TrafficSpec, type Range } fro
 import { hullMeetsLand } from '../sim/traffic/grounding';
 import type { LandIndex } from '../sim/traffic/landIndex';
 import { ParameterError } from '../sim/validation';
-import { degToRad, knToMps, mpsToKn, radToDeg } from '../sim/units';
+import { degToRad, knToMps, mpsToKn, radToDeg } from '../units/units';
 import type { Scenario, ScenarioShip } from './scenarioSchema';
 import type { TrafficInput } from './trafficSchema';
 

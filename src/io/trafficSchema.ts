@@ -13,7 +13,7 @@
  */
 import './zodSetup'; // before any schema: no eval (CSP)
 import { z } from 'zod';
-import { RUDDER_LIMIT_CAP_DEG } from '../app/defaults';
+import { RUDDER_LIMIT_CAP_DEG } from './scenarioLimits';
 import * as L from './scenarioLimits';
 
 const finite = (what = 'must be a finite number') => z.number({ error: what }).refine(Number.isFinite, what);

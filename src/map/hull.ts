@@ -15,7 +15,7 @@ import type { Geodesy, LatLngDeg } from '../geo/geodesy';
 import { EARTH_RADIUS_M, sphericalGeodesy } from '../geo/spherical';
 import { unwrapLngDeg } from './trail';
 import { hullBody } from '../sim/hullShape';
-import { degToRad, radToDeg } from '../sim/units';
+import { degToRad, radToDeg } from '../units/units';
 
 // The outline's shape lives in sim/ (collisions and groundings use the same one).
 export { BOW_FRACTION, hullBody } from '../sim/hullShape';

@@ -11,7 +11,7 @@
  *
  * Storage is one Float64Array of interleaved lat/lng (grown by doubling up to the bound), not an
  * object per point: over hours a trail holds thousands of vertices per ship, and an object of two
- * boxed doubles per vertex is what made the page's JS heap grow with the run (issue 10, item 6).
+ * boxed doubles per vertex is what made the page's JS heap grow with the run.
  *
  * Longitudes are stored continuous (unwrapped: each point within 180° of the previous one), so a
  * track across the antimeridian is one unbroken line; LatLng consumers that wrap (Google) do not care.

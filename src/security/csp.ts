@@ -8,7 +8,7 @@
  *   (Google's allowlist guide; without 'unsafe-eval', which only a few optional map features use);
  * - the user's tile layer: the tile URL is configurable, so any https image (and data:/blob:), and
  *   plain http from this machine only (http://localhost:*, http://127.0.0.1:*: a local tile server);
- * - the NMEA bridge (app/nmeaLink.ts): plain WebSockets to this machine only, any port
+ * - the NMEA bridge (app/nmea/nmeaLink.ts): plain WebSockets to this machine only, any port
  *   (ws://127.0.0.1:* and ws://localhost:*, the list in io/nmea/bridgeUrl.ts); a bridge elsewhere
  *   would let the page send data anywhere, and plotters elsewhere reach the bridge's TCP port anyway;
  * - styles: 'unsafe-inline' because Leaflet and Google Maps insert style elements (styles cannot run code).

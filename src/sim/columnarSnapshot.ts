@@ -1,5 +1,5 @@
 /**
- * The page's per-frame snapshot of a World without one object per ship per frame (issue 10.4):
+ * The page's per-frame snapshot of a World without one object per ship per frame:
  * every ship's values are in `columns` (World.columns(), typed arrays filled in place), and a
  * ship's full ShipSnapshot object is built only when someone asks for it — `ship(i)` for the own
  * and selected ships the readouts and charts need, `ships` (all of them, once) for the rare reader

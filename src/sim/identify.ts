@@ -15,7 +15,7 @@
  * response. Radians, seconds and metres inside; degree fields are named so.
  */
 import { unwrapHeadings } from './trials/track';
-import { degToRad, radToDeg } from './units';
+import { degToRad, radToDeg } from '../units/units';
 
 export interface IdentifyInput {
   /** Sample times, s (increasing, at least 10 samples). */

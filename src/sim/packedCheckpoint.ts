@@ -1,5 +1,5 @@
 /**
- * A world checkpoint packed into a few typed arrays (issue 13.2/13.3): the same content as
+ * A world checkpoint packed into a few typed arrays: the same content as
  * worldCheckpoint.ts's WorldCheckpoint (which it unpacks to, so restoring goes through the one
  * restoreCheckpoint), but with no object or string per ship — so taking one of a 5 000-ship world
  * is a handful of copies, and handing it to IndexedDB (a structured clone of typed arrays) or

@@ -7,10 +7,10 @@
  */
 
 /** Maximum rudder angle either side of a ship that does not say (scenario `rudder.maxDeg`), °:
- * the one place it lives (app/defaults.ts re-exports it for the form and the schema). */
+ * the one place it lives (the form, the schema and the panels read it here). */
 export const DEFAULT_MAX_RUDDER_DEG = 35;
 
-/** The command within ±max: the world applies it once to every command (app/helm.ts before a run). */
+/** The command within ±max: the world applies it once to every command (app/run/helm.ts before a run). */
 export function clampCommand(commandRad: number, maxRad: number): number {
   return commandRad > maxRad ? maxRad : commandRad < -maxRad ? -maxRad : commandRad;
 }

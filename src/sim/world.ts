@@ -48,7 +48,7 @@ import {
 import { stepNomotoShips } from './nomotoKernel';
 import { SHIP_COLUMN_NAMES, ShipColumns, type ShipColumnName } from './shipColumns';
 import { createWorldColumns, ensureWorldColumns, type WorldColumns } from './worldColumns';
-import { degToRad, mpsToKn, radToDeg, wrapDeg360 } from './units';
+import { degToRad, mpsToKn, radToDeg, wrapDeg360 } from '../units/units';
 import { offsetAllRad, wrapLngRad as wrapLngRadSafe } from '../geo/spherical';
 import { requirePositive, requireFinite, ParameterError } from './validation';
 

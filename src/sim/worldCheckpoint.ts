@@ -4,7 +4,7 @@
  * and stepping on gives bit for bit the run that was checkpointed (tests/unit/sim/worldCheckpoint
  * checks it for Nomoto and MMG ships, schedules, live commands, engine orders, autopilots, wind
  * gusts and current). Used to restore a reloaded page in constant time and to jump on a replay's
- * timeline (src/app/runCheckpoints.ts, src/app/replay.ts).
+ * timeline (src/app/runCheckpoints.ts, src/app/replay/replay.ts).
  *
  * What is in it:
  *   - World.exportState: step count (simulated time is stepCount·dtS), every ship column (position,

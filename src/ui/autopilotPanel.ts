@@ -5,8 +5,8 @@
  * shows the status it is given; the app decides.
  */
 import type { LatLngDeg } from '../geo/geodesy';
-import type { OwnAutopilotStatus } from '../app/ownAutopilot';
-import { button } from './controlsDom';
+import type { OwnAutopilotStatus } from '../app/autopilot/ownAutopilot';
+import { button } from './controls/controlsDom';
 
 export interface AutopilotPanelHandlers {
   headingHold(): boolean;

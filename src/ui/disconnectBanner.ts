@@ -1,5 +1,5 @@
 /** A banner (role="alert") across the top of the page, e.g. "… disconnected — rudder held at 12.0°". */
-import { h } from './controlsDom';
+import { h } from './controls/controlsDom';
 
 export interface Banner {
   readonly element: HTMLElement;

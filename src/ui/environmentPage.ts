@@ -4,10 +4,10 @@
  * from, Controller.environment, which Start and Save scenario read). Kept here so main.ts only
  * mounts it.
  */
-import type { Controller } from '../app/controller';
-import type { ModelChoice } from '../app/formValues';
+import type { Controller } from '../app/run/controller';
+import type { ModelChoice } from '../app/form/formValues';
 import { mountEnvironmentPanel } from './environmentPanel';
-import { mountTelegraphPanel } from './telegraphPanel';
+import { mountTelegraphPanel } from './controls/telegraphPanel';
 
 export interface EnvironmentPage {
   /** The form's model changed: before a run, astern is offered for an MMG ship only. */

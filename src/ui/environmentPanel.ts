@@ -13,7 +13,7 @@ import {
   textsFromEnvironment,
   type Environment,
   type EnvironmentTexts,
-} from '../app/environmentSettings';
+} from '../app/form/environmentSettings';
 import { MAX_CURRENT_DRIFT_KN, MAX_WIND_KN } from '../io/scenarioLimits';
 
 export interface EnvironmentPanel {

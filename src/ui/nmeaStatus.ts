@@ -4,7 +4,7 @@
  * Hidden while the link is off. The words are the light's accessible name, so a screen reader
  * hears the state too.
  */
-import type { NmeaLinkStatus } from '../app/nmeaLink';
+import type { NmeaLinkStatus } from '../app/nmea/nmeaLink';
 
 const STYLE = `
 .mts-nmea { display: inline-flex; align-items: center; gap: 0.4rem; font-size: 0.85rem; max-width: 38rem; }

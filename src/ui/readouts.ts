@@ -4,12 +4,12 @@
  * MIN_WRITE_MS (10 Hz: more is a blur to the eye and costs style and layout every frame), the
  * latest values always shown within that time, and each text or style only when it changes.
  * Speed, drift angle and course over ground vary with the MMG model (constant / 0 / heading for K-T).
- * Over ground = through the water plus the current (issue 11); wind and current are those at the
+ * Over ground = through the water plus the current; wind and current are those at the
  * steered ship ("—" in a run without an environment). Sternway shows as a negative speed through water.
  */
-import { DEFAULT_MAX_RUDDER_DEG } from '../app/defaults';
+import { DEFAULT_MAX_RUDDER_DEG } from '../sim/rudder';
 import type { ShipSnapshot } from '../sim/ship';
-import { degPerSToDegPerMin, metresToNm } from '../sim/units';
+import { degPerSToDegPerMin, metresToNm } from '../units/units';
 import { formatHeading, formatSigned, toDegMin } from './format';
 
 interface Readout {

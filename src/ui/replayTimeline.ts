@@ -3,11 +3,11 @@
  * Play/Pause, a speed, a timeline scrubber ("Replay time") that jumps to any time, the time shown
  * as "t = … s of … s", how far the timeline is indexed, and "Close replay" (the ship sails on from
  * where the replay is, under your command). The panel only calls its handlers and shows what it is
- * given; src/app/replay.ts decides.
+ * given; src/app/replay/replay.ts decides.
  */
-import { TIME_SCALES } from '../app/loop';
-import type { ReplayHandlers, ReplayView } from '../app/replay';
-import { button } from './controlsDom';
+import { TIME_SCALES } from '../app/run/loop';
+import type { ReplayHandlers, ReplayView } from '../app/replay/replay';
+import { button } from './controls/controlsDom';
 
 export interface ReplayTimeline {
   update(v: ReplayView): void;

@@ -232,7 +232,7 @@ export function mountSettingsPanel(container: HTMLElement, opts: SettingsPanelOp
   apply.textContent = 'Apply map settings';
   form.append(apply);
 
-  // The NMEA bridge (issue 12.2): its own button, so connecting never recreates the map.
+  // The NMEA bridge: its own button, so connecting never recreates the map.
   const storage = opts.storage === undefined ? defaultStorage() : opts.storage;
   if (opts.onNmeaApply) {
     const onNmeaApply = opts.onNmeaApply;

@@ -1,6 +1,6 @@
 /** The toolbar: Start, Pause/Resume, Reset, time acceleration, follow ship, files. Labels are a contract. */
-import { TIME_SCALES } from '../app/loop';
-import type { RunState } from '../app/controller';
+import { TIME_SCALES } from '../app/run/loop';
+import type { RunState } from '../app/run/controller';
 
 export interface ToolbarHandlers {
   start(): void;

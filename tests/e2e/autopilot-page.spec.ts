@@ -96,7 +96,7 @@ test('a mouse click on a panel button (Autopilot, Engine telegraph, Replay) leav
     page.evaluate(() =>
       document.activeElement instanceof HTMLButtonElement ? document.activeElement.textContent : null,
     );
-  // The buttons of the three panels share one helper (ui/controlsDom.ts button).
+  // The buttons of the three panels share one helper (ui/controls/controlsDom.ts button).
   const clickLeavesNoFocus = async (b: Locator) => {
     await b.click();
     await expect.poll(focusedButton).toBeNull();

@@ -1,6 +1,6 @@
 /**
  * Groundings and starts on land on the page (issue 9.4): the page's encounter monitor runs in a
- * worker with the land-10m coastline (app/encounterWorker.ts). A ship sailing onto the Dutch coast
+ * worker with the land-10m coastline (app/traffic/encounterWorker.ts). A ship sailing onto the Dutch coast
  * at Zandvoort grounds on the page about when the CLI says it does (same file, `npm run simulate
  * --events`), and "Pause on alarm" stops the run there; a file with a ship starting on land is
  * refused naming it, with nothing changed; a map click on land says so and moves nothing.

@@ -2,7 +2,7 @@ import { afterEach, beforeEach } from 'vitest';
 import { ScenarioError, validateScenario } from '../../src/io/scenario';
 import { NomotoModel } from '../../src/sim/nomoto';
 import type { ShipSnapshot, ShipSpec } from '../../src/sim/ship';
-import { degToRad, knToMps } from '../../src/sim/units';
+import { degToRad, knToMps } from '../../src/units/units';
 
 /** The seed paper's VLCC: K′ 1.4, T′ 2.9, L 320 m, B 58 m, 15.5 kn, rudder 1.76 °/s. */
 export function vlccSpec(

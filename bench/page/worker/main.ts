@@ -10,7 +10,7 @@
  */
 import './page.css';
 import { OfflineMapView } from '../../../src/map/offline/offlineMapView';
-import { SimLoop } from '../../../src/app/loop';
+import { SimLoop } from '../../../src/app/run/loop';
 import { ColumnarSnapshot } from '../../../src/sim/columnarSnapshot';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
 import type { World } from '../../../src/sim/world';

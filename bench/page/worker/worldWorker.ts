@@ -2,7 +2,7 @@
  * Web worker: a World stepped off the main thread (issue 10.5's trial). The handler is
  * worldWorkerHost.ts; this file only gives it the worker's clock and message port.
  *
- * SimLoop (app/loop.ts) schedules its frames with requestAnimationFrame. A worker has no display
+ * SimLoop (app/run/loop.ts) schedules its frames with requestAnimationFrame. A worker has no display
  * frames of its own to follow, so it gets a steady 60 Hz timer on an absolute schedule (a late
  * tick does not push the next ones back; after a long stall the schedule restarts from now) — the
  * loop turns each tick's wall time × time scale into whole steps exactly as on the page.

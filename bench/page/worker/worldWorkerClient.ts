@@ -10,7 +10,7 @@
  */
 import type { ShipSnapshot, WorldSnapshot } from '../../../src/sim/ship';
 import type { WorldColumns } from '../../../src/sim/worldColumns';
-import { degToRad } from '../../../src/sim/units';
+import { degToRad } from '../../../src/units/units';
 import { columnsOver, type FromWorldWorker, type ToWorldWorker } from './worldWorkerProtocol';
 
 type SnapshotMessage = Extract<FromWorldWorker, { type: 'snapshot' }>;

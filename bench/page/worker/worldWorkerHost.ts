@@ -2,7 +2,7 @@
  * A World hosted off the main thread (issue 10.5's trial): the message handler of worldWorker.ts,
  * kept free of the worker's globals so Node tests drive the very same code.
  *
- * It steps the world with the page's own loop (app/loop.ts SimLoop: the same fixed step, the same
+ * It steps the world with the page's own loop (app/run/loop.ts SimLoop: the same fixed step, the same
  * accumulator, the same catch-up bound and stall report) — SimLoop schedules its frames with
  * requestAnimationFrame, which the worker entry provides as a steady timer. So a run here gives
  * the same bits as the page's main-thread world for the same frame times and commands.
@@ -15,7 +15,7 @@
  * every MID_TICK_PUBLISH_MS of its stepping, so the picture keeps moving while the world catches up
  * (World.columns only reads the state: the steps and their bits are the same either way).
  */
-import { SimLoop } from '../../../src/app/loop';
+import { SimLoop } from '../../../src/app/run/loop';
 import type { World } from '../../../src/sim/world';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
 import {

@@ -8,7 +8,7 @@ import type { ShipSnapshot } from '../../sim/ship';
 import { AisBitWriter } from './aisBits';
 import { frameSentence } from './checksum';
 import { cogDegOf, sogKnOf } from './overGround';
-import { degPerSToDegPerMin } from '../../sim/units';
+import { degPerSToDegPerMin } from '../../units/units';
 
 /** Navigational status 0: under way using engine. */
 export const NAV_STATUS_UNDER_WAY = 0;

@@ -7,7 +7,7 @@ import type { ShipSnapshot } from '../../sim/ship';
 import { frameSentence } from './checksum';
 import { cogDegOf, sogKnOf } from './overGround';
 import { nmeaDate, nmeaTime } from './utcTime';
-import { degPerSToDegPerMin, knToKmh } from '../../sim/units';
+import { degPerSToDegPerMin, knToKmh } from '../../units/units';
 
 /** `ddmm.mmmmm,N` / `dddmm.mmmmm,E`: degrees and minutes with 5 decimals (≈ 2 cm), rounded once. */
 function angleField(deg: number, degDigits: 2 | 3, pos: string, neg: string): string {

@@ -16,7 +16,7 @@
  */
 import { geoArea, geoEquirectangular, geoStream, type GeoStream } from 'd3-geo';
 import type { Polygon as GeoJsonPolygon, MultiPolygon } from 'geojson';
-import { radToDeg } from '../../sim/units';
+import { radToDeg } from '../../units/units';
 
 export type Ring = [number, number][];
 export type PlanarPolygon = Ring[];

@@ -3,7 +3,7 @@
  * ships' outlines), the size of the map, on which every trailed ship's path is stroked straight
  * from its Trail's typed storage — no Leaflet LatLng or projected Point per vertex. Over a 6-hour
  * run those objects (three per vertex, each of boxed doubles) were most of the page's JS heap
- * growth; here a trail costs the heap nothing per vertex (issue 10, item 6).
+ * growth; here a trail costs the heap nothing per vertex.
  *
  * What is on the canvas is each path but its last segment (the moving tail, which the ship drawer
  * draws as a two-point Leaflet line so the per-frame move redraws only its own small box). When a

@@ -4,7 +4,7 @@
  * neighbouring longitudes round the globe, so ships on both sides of 180° give a box across the
  * antimeridian (west > east), not one spanning the whole world.
  */
-import { degToRad } from '../../sim/units';
+import { degToRad } from '../../units/units';
 const M_PER_DEG_LAT = (6378137 * Math.PI) / 180;
 
 /** South/north latitudes and west/east longitudes, degrees; west > east means it crosses 180°. */

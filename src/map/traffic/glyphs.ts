@@ -9,7 +9,7 @@
  * Screen frame: x right (east), y down (south). A point (forward f, starboard s) in metres at
  * heading ψ is east = f·sinψ + s·cosψ, north = f·cosψ − s·sinψ.
  */
-import { degToRad, METRES_PER_NAUTICAL_MILE, minToH } from '../../sim/units';
+import { degToRad, METRES_PER_NAUTICAL_MILE, minToH } from '../../units/units';
 import { BOW_FRACTION, shouldDrawHull } from '../hull';
 
 /** Minutes of run the speed vector shows (a common ARPA default). */

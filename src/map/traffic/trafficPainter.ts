@@ -14,7 +14,7 @@ import { shipColor } from '../../style/palette';
 import type { WorldSnapshot } from '../../sim/ship';
 import type { MapEventKind, MapEventMarker } from '../mapView';
 import { metresPerPixel } from '../hull';
-import { degToRad } from '../../sim/units';
+import { degToRad } from '../../units/units';
 import {
   glyphKind,
   hitTest,

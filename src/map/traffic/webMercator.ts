@@ -7,7 +7,7 @@
  * Longitudes are taken on the copy of the world nearest the view's centre, so ships just across
  * the antimeridian are drawn beside the view, not 360° away.
  */
-import { degToRad, radToDeg } from '../../sim/units';
+import { degToRad, radToDeg } from '../../units/units';
 /** Web Mercator's latitude limit (the square world). */
 export const MAX_MERCATOR_LAT_DEG = 85.05112878;
 

@@ -10,7 +10,7 @@
  * the pilot's results are bit for bit those without this module. Radians, m/s.
  */
 
-import { degToRad } from '../units';
+import { degToRad } from '../../units/units';
 
 /** Largest crab angle steered, rad (a current nearly as fast as the ship cannot be stemmed anyway). */
 export const MAX_CRAB_RAD = degToRad(60);

@@ -23,7 +23,7 @@
  * clamped to a quarter of the limit.
  * Radians, seconds. Headings unwrapped (the state's ψ); errors wrapped to (−π, π].
  */
-import { wrapRadPi } from '../units';
+import { wrapRadPi } from '../../units/units';
 import type { SteeringProfile } from './steeringProfile';
 
 export interface HeadingGains {

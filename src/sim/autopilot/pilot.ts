@@ -15,7 +15,7 @@ import { HeadingController, headingGains } from './headingController';
 import { RouteGuidance, type RouteOptions, type Waypoint } from './routeGuidance';
 import { steeringProfile, type SteeringProfile } from './steeringProfile';
 import { courseOverGround, headingForCourse } from './currentCompensation';
-import { wrapRadPi } from '../units';
+import { wrapRadPi } from '../../units/units';
 
 export const PILOT_PERIOD_S = 0.5;
 /** Rudder command resolution, rad (0.1°). */

@@ -35,7 +35,7 @@
  * Radians and metres.
  */
 import { EARTH_RADIUS_M, distanceRad, headingRad, offsetRad } from '../../geo/spherical';
-import { wrapRadPi } from '../units';
+import { wrapRadPi } from '../../units/units';
 import { advanceReference, type HeadingGains } from './headingController';
 import type { SteeringProfile } from './steeringProfile';
 import { crabAngleRad } from './currentCompensation';

@@ -21,7 +21,7 @@ import { NomotoModel } from '../nomoto';
 import { IDX_NORTH, IDX_PSI, IDX_R, type ShipModel, type ShipSpec } from '../ship';
 import { ZigzagHelmsman } from '../trials/helmsman';
 import { World } from '../world';
-import { degToRad, radToDeg } from '../units';
+import { degToRad, radToDeg } from '../../units/units';
 
 export interface SteeringProfile {
   /** Nomoto gain K, 1/s (> 0). */

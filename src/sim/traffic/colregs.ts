@@ -12,7 +12,7 @@
  *   - "crossing-stand-on" (Rules 15, 17): any other case with her on our port side.
  * Bearings are relative to each ship's heading (the aspect her lights show), in radians.
  */
-import { wrapRadPi } from '../units';
+import { wrapRadPi } from '../../units/units';
 
 export type EncounterClass =
   | 'head-on'

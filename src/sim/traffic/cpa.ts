@@ -7,7 +7,7 @@
  * With no relative motion (|v|² below VREL2_MIN) the range never changes: TCPA = 0, CPA = |p|.
  */
 import { EARTH_RADIUS_M } from '../../geo/spherical';
-import { wrapRadPi } from '../units';
+import { wrapRadPi } from '../../units/units';
 
 /** |v|² below this (m²/s², i.e. 1 mm/s) counts as no relative motion. */
 export const VREL2_MIN = 1e-6;

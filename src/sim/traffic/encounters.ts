@@ -49,7 +49,7 @@
 import { EARTH_RADIUS_M } from '../../geo/spherical';
 import type { World } from '../world';
 import { requirePositive, ParameterError } from '../validation';
-import { radToDeg } from '../units';
+import { radToDeg } from '../../units/units';
 import { classifyEncounter, type EncounterClass } from './colregs';
 import { cpaTcpa, relativeNE } from './cpa';
 import { hullRadiusM, hullsOverlap } from './collision';

@@ -23,7 +23,7 @@ import { ParameterError } from '../validation';
 import { hullMeetsLand } from './grounding';
 import type { LandIndex } from './landIndex';
 import { Prng } from './prng';
-import { degToRad, knToMps, radToDeg } from '../units';
+import { degToRad, knToMps, radToDeg } from '../../units/units';
 import { DEFAULT_MAX_RUDDER_DEG } from '../rudder';
 
 export interface Range {

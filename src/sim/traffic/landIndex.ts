@@ -15,7 +15,7 @@
  * Cells with no edges are all land or all water: one lookup.
  * Units: radians inside (x = longitude, y = latitude); degrees only in the input polygons.
  */
-import { degToRad } from '../units';
+import { degToRad } from '../../units/units';
 
 const TWO_PI = 2 * Math.PI;
 const HALF_PI = Math.PI / 2;

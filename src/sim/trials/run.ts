@@ -11,7 +11,7 @@ import { turningMetrics, type TurningMetrics } from './turning';
 import { zigzagMetrics, type ZigzagMetrics } from './zigzag';
 import { stoppingMetrics, type StoppingMetrics } from './stopping';
 import { ASTERN_REFUSED, supportsAstern, type EngineOrder } from '../engine';
-import { degToRad, radToDeg } from '../units';
+import { degToRad, radToDeg } from '../../units/units';
 
 export interface TrialRunOptions {
   /** Fixed step, s (default 0.05). */

@@ -15,7 +15,7 @@
 import type { ImoCheck } from './imo';
 import { atIndex, checkTrack, firstFallingCrossing, headwayMps, unwrapHeadings, type Track } from './track';
 import { indexAtTime } from './turning';
-import { radToDeg } from '../units';
+import { radToDeg } from '../../units/units';
 
 export interface StoppingMetricsOptions {
   /** Ship length L, m. */

@@ -12,7 +12,7 @@
 import { fitCircle } from './circleFit';
 import { turningChecks, type ImoCheck } from './imo';
 import { atIndex, checkTrack, firstRisingCrossing, unwrapHeadings, type Track } from './track';
-import { degToRad, radToDeg } from '../units';
+import { degToRad, radToDeg } from '../../units/units';
 
 export interface TurningMetricsOptions {
   /** Ship length L, m (for the L-relative values and the IMO limits). */

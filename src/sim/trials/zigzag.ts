@@ -21,7 +21,7 @@ import {
   type Track,
 } from './track';
 import { indexAtTime } from './turning';
-import { degToRad, radToDeg } from '../units';
+import { degToRad, radToDeg } from '../../units/units';
 
 export interface ZigzagMetricsOptions {
   readonly lengthM: number;

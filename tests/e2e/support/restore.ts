@@ -1,6 +1,6 @@
 /** Reloading the page and reading how it restored the run (window.__mts.restoreInfo()). */
 import { expect, type Page } from '@playwright/test';
-import type { RestoreInfo } from '../../../src/app/runRestore';
+import type { RestoreInfo } from '../../../src/app/persist/runRestore';
 
 /** Reloads the page and waits until it says it restored the run; returns how it did. */
 export async function reloadAndRestore(page: Page): Promise<RestoreInfo> {

@@ -17,7 +17,7 @@ import { simMmsi } from '../../../src/io/nmea/mmsi';
 import { NmeaScheduler } from '../../../src/io/nmea/scheduler';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
 import type { ShipSnapshot } from '../../../src/sim/ship';
-import { degToRad } from '../../../src/sim/units';
+import { degToRad } from '../../../src/units/units';
 
 const HOST = '127.0.0.1';
 const HERE = 'tests/integration/signalk';

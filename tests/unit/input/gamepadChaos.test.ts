@@ -8,12 +8,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
-import type { SimCommands } from '../../../src/app/commands';
-import { Helm } from '../../../src/app/helm';
+import type { SimCommands } from '../../../src/app/run/commands';
+import { Helm } from '../../../src/app/run/helm';
 import { GamepadInput, type GamepadLike } from '../../../src/input/gamepadInput';
 import { STANDARD_MAPPING, type KeyValueStorage } from '../../../src/input/gamepadMapping';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
-import { degToRad } from '../../../src/sim/units';
+import { degToRad } from '../../../src/units/units';
 
 const scenario = loadScenario(readFileSync('examples/vlcc-35-turn.json', 'utf8'));
 

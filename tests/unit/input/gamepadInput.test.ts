@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 
-import type { HelmView, SimCommands } from '../../../src/app/commands';
+import type { HelmView, SimCommands } from '../../../src/app/run/commands';
 import { GamepadInput, type GamepadLike } from '../../../src/input/gamepadInput';
 import { UNMAPPED, type KeyValueStorage } from '../../../src/input/gamepadMapping';
 

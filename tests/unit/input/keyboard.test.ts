@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 
-import type { CommandSource, HelmView, SimCommands } from '../../../src/app/commands';
+import type { CommandSource, HelmView, SimCommands } from '../../../src/app/run/commands';
 import { isFormField } from '../../../src/input/formField';
 import { KeyboardInput } from '../../../src/input/keyboard';
 

@@ -8,7 +8,7 @@ import {
   scenarioToJson,
   validateScenario,
 } from '../../../src/io/scenario';
-import { degToRad } from '../../../src/sim/units';
+import { degToRad } from '../../../src/units/units';
 
 const example = readFileSync('examples/vlcc-35-turn.json', 'utf8');
 

@@ -10,8 +10,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { ScenarioError, buildWorld, loadScenario, type Scenario } from '../../../src/io/scenario';
-import { FIELD_DEFS, validateField, type FieldId } from '../../../src/ui/fieldDefs';
-import { checkForm, defFor, type FormContext } from '../../../src/ui/formCheck';
+import { FIELD_DEFS, validateField, type FieldId } from '../../../src/ui/form/fieldDefs';
+import { checkForm, defFor, type FormContext } from '../../../src/ui/form/formCheck';
 
 const FILE_FIELDS = new Set(
   'version name dtS durationS environment ships model type kPrime tPrime preset params lengthM breadthM speedKn rudder rateDegPerS maxDeg start latDeg lngDeg headingDeg rudderCommands atS deg'.split(
@@ -366,7 +366,7 @@ describe('fuzz: scenario files and form values', () => {
           };
           const ktUsed = !mmg || ghost;
           const applies = (id: FieldId) => ktUsed || (id !== 'kPrime' && id !== 'tPrime');
-          // The page's own check (src/ui/formCheck.ts, called by inputPanel.ts on every keystroke).
+          // The page's own check (src/ui/form/formCheck.ts, called by inputPanel.ts on every keystroke).
           const form = checkForm(texts, ctx);
           // Every refusal is at a field the form shows, named by its label.
           for (const p of form.problems) {

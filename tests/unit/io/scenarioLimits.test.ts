@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { ScenarioError, loadScenario } from '../../../src/io/scenario';
 import * as L from '../../../src/io/scenarioLimits';
-import { EMPTY_ENVIRONMENT_TEXTS, environmentFromTexts } from '../../../src/app/environmentSettings';
+import { EMPTY_ENVIRONMENT_TEXTS, environmentFromTexts } from '../../../src/app/form/environmentSettings';
 
 const ship = (over: object = {}) => ({
   name: 'A',

@@ -3,7 +3,7 @@ import { World } from '../../../src/sim/world';
 import { UniformCurrent } from '../../../src/sim/current';
 import { ColumnarSnapshot } from '../../../src/sim/columnarSnapshot';
 import { isOwnShip, ownShipIndices, shipCountOf, shipOf } from '../../../src/sim/snapshotAccess';
-import { degToRad, knToMps } from '../../../src/sim/units';
+import { degToRad, knToMps } from '../../../src/units/units';
 import { vlccSpec } from '../helpers';
 
 function fleet(n: number): World {

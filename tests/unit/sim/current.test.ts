@@ -4,7 +4,7 @@ import { World } from '../../../src/sim/world';
 import { PointCurrent, UniformCurrent } from '../../../src/sim/current';
 import { createMmgModel } from '../../../src/sim/presets/index';
 import { IDX_EAST, IDX_NORTH, IDX_PSI, type ShipSpec } from '../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../src/sim/units';
+import { degToRad, knToMps } from '../../../src/units/units';
 import { vlccSpec } from '../helpers';
 
 function mmgSpec(commands: { atS: number; deg: number }[]): ShipSpec {

@@ -3,7 +3,7 @@ import { World } from '../../../src/sim/world';
 import { DEFAULT_SPEED_T_PRIME, ENGINE_RAMP_S } from '../../../src/sim/engine';
 import { createMmgModel } from '../../../src/sim/presets/index';
 import type { ShipSpec } from '../../../src/sim/ship';
-import { degToRad, knToMps, mpsToKn } from '../../../src/sim/units';
+import { degToRad, knToMps, mpsToKn } from '../../../src/units/units';
 import { buildWorld, loadScenario, recordedScenario } from '../../../src/io/scenario';
 import { vlccSpec } from '../helpers';
 

@@ -4,7 +4,7 @@ import { NomotoModel } from '../../../src/sim/nomoto';
 import { runZigzagTrial } from '../../../src/sim/trials/index';
 import { createMmgModel } from '../../../src/sim/presets/index';
 import type { ShipSpec } from '../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../src/sim/units';
+import { degToRad, knToMps } from '../../../src/units/units';
 
 const U = knToMps(15.5);
 const L = 320;

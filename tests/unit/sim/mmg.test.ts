@@ -5,7 +5,7 @@ import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipSpec } from '../../../src
 import { World } from '../../../src/sim/world';
 import { Rk4 } from '../../../src/sim/rk4';
 import { rudderAfter } from '../../../src/sim/rudder';
-import { degToRad, knToMps, mpsToKn } from '../../../src/sim/units';
+import { degToRad, knToMps, mpsToKn } from '../../../src/units/units';
 import { ParameterError } from '../../../src/sim/validation';
 
 const U = knToMps(15.5);

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { NomotoModel, nomotoIndices } from '../../../src/sim/nomoto';
 import { World } from '../../../src/sim/world';
 import { IDX_PSI, IDX_R } from '../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../src/sim/units';
+import { degToRad, knToMps } from '../../../src/units/units';
 import { vlccSpec } from '../helpers';
 
 const U = knToMps(15.5);

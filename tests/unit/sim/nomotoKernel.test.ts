@@ -4,7 +4,7 @@ import { World } from '../../../src/sim/world';
 import { NomotoModel } from '../../../src/sim/nomoto';
 import { sphericalGeodesy } from '../../../src/geo/spherical';
 import type { ShipModel, ShipSpec } from '../../../src/sim/ship';
-import { degToRad } from '../../../src/sim/units';
+import { degToRad } from '../../../src/units/units';
 
 /**
  * The same Nomoto model behind a plain object: World does not recognise it as a NomotoModel, so

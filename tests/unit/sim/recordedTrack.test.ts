@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { sphericalGeodesy } from '../../../src/geo/spherical';
 import { UniformCurrent } from '../../../src/sim/current';
 import { RecordedTrackModel, type TrackFix } from '../../../src/sim/recordedTrack';
-import { degToRad, radToDeg, wrapDeg180 } from '../../../src/sim/units';
+import { degToRad, radToDeg, wrapDeg180 } from '../../../src/units/units';
 import { World } from '../../../src/sim/world';
 
 function worldWith(fixes: TrackFix[], env?: ConstructorParameters<typeof World>[0]) {

@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { rudderAfter } from '../../../src/sim/rudder';
-import { degToRad, radToDeg } from '../../../src/sim/units';
+import { degToRad, radToDeg } from '../../../src/units/units';
 import { World } from '../../../src/sim/world';
 import { vlccSpec } from '../helpers';
 

@@ -4,7 +4,7 @@ import { IsherwoodWind, WindField, mulberry32 } from '../../../src/sim/wind';
 import { KVLCC2_WINDAGE, createMmgModel } from '../../../src/sim/presets/index';
 import { IDX_R, type ShipSpec } from '../../../src/sim/ship';
 import { IDX_V } from '../../../src/sim/mmg';
-import { degToRad, knToMps } from '../../../src/sim/units';
+import { degToRad, knToMps } from '../../../src/units/units';
 
 function kvlcc2(): ShipSpec {
   return {

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { World } from '../../../src/sim/world';
-import { FixedStepAccumulator } from '../../../src/app/accumulator';
+import { FixedStepAccumulator } from '../../../src/app/run/accumulator';
 import { EARTH_RADIUS_M, distanceRad, sphericalGeodesy } from '../../../src/geo/spherical';
 import { Rk4 } from '../../../src/sim/rk4';
 import { nomotoIndices } from '../../../src/sim/nomoto';
-import { degToRad, knToMps } from '../../../src/sim/units';
+import { degToRad, knToMps } from '../../../src/units/units';
 import { vlccSpec } from '../helpers';
 
 // A manoeuvre with a turn, a reversal and midships: 300 s.

@@ -12,7 +12,7 @@ import {
   encodeCheckpoint,
   restoreCheckpoint,
 } from '../../../src/sim/worldCheckpoint';
-import { degToRad } from '../../../src/sim/units';
+import { degToRad } from '../../../src/units/units';
 import {
   decodePackedCheckpoint,
   encodePackedCheckpoint,

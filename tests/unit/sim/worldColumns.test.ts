@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { World } from '../../../src/sim/world';
 import { createWorldColumns, WORLD_COLUMN_NAMES } from '../../../src/sim/worldColumns';
 import { createMmgModel } from '../../../src/sim/presets/index';
-import { degToRad, knToMps } from '../../../src/sim/units';
+import { degToRad, knToMps } from '../../../src/units/units';
 import { vlccSpec } from '../helpers';
 
 function mixedWorld(n: number): World {

@@ -2,7 +2,7 @@
 import { readFileSync } from 'node:fs';
 import { buildWorld, loadScenario } from '../../../../src/io/scenario';
 import { TrackRecorder, type ShipTrack } from '../../../../src/io/export/tracks';
-import { degToRad } from '../../../../src/sim/units';
+import { degToRad } from '../../../../src/units/units';
 
 export const START_UTC_MS = Date.UTC(2025, 6, 14, 9, 30, 0);
 

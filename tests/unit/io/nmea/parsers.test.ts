@@ -14,7 +14,7 @@ import { cogDegOf, sogKnOf } from '../../../../src/io/nmea/overGround';
 import { simMmsi } from '../../../../src/io/nmea/mmsi';
 import { DEFAULT_START_UTC_MS } from '../../../../src/io/nmea/utcTime';
 import type { ShipSnapshot, WorldSnapshot } from '../../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 
 interface Emitted {
   readonly world: WorldSnapshot;

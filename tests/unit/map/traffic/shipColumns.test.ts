@@ -3,7 +3,7 @@ import { World } from '../../../../src/sim/world';
 import { UniformCurrent } from '../../../../src/sim/current';
 import { ColumnarSnapshot } from '../../../../src/sim/columnarSnapshot';
 import { ShipColumns, readShipColumns } from '../../../../src/map/traffic/shipColumns';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';
 
 describe('ship columns for the traffic canvas and table', () => {

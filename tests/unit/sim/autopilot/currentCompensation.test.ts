@@ -13,7 +13,7 @@ import { UniformCurrent } from '../../../../src/sim/current';
 import { routePilotFor, type RouteOptions, type Waypoint } from '../../../../src/sim/autopilot/index';
 import { courseOverGround, headingForCourse } from '../../../../src/sim/autopilot/currentCompensation';
 import type { ShipSpec } from '../../../../src/sim/ship';
-import { knToMps } from '../../../../src/sim/units';
+import { knToMps } from '../../../../src/units/units';
 import { RAD, SHIPS, chainRoute, legPosition } from './fixtures';
 
 describe('crab angle', () => {

@@ -2,7 +2,7 @@
 import { NomotoModel } from '../../../../src/sim/nomoto';
 import { createMmgModel } from '../../../../src/sim/presets/index';
 import { IDX_PSI, type ShipModel, type ShipSpec } from '../../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 import { World } from '../../../../src/sim/world';
 import { offsetRad } from '../../../../src/geo/spherical';
 import type { Waypoint } from '../../../../src/sim/autopilot/index';

@@ -14,7 +14,7 @@ import {
   headingPilotFor,
   routePilotFor,
 } from '../../../../src/sim/autopilot/index';
-import { knToMps } from '../../../../src/sim/units';
+import { knToMps } from '../../../../src/units/units';
 import { RAD, SHIPS, chainRoute, shipSpec } from './fixtures';
 
 describe('random ships and routes (property)', () => {

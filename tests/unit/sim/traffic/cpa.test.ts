@@ -7,7 +7,7 @@ import { cpaTcpa, relativeNE } from '../../../../src/sim/traffic/cpa';
 import { EncounterMonitor } from '../../../../src/sim/traffic/encounters';
 import { ShipKinematics } from '../../../../src/sim/traffic/kinematics';
 import { EARTH_RADIUS_M } from '../../../../src/geo/spherical';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 
 const out = new Float64Array(2);
 const cpa = (pN: number, pE: number, vN: number, vE: number) => {

@@ -10,7 +10,7 @@ import { NomotoModel } from '../../../../src/sim/nomoto';
 import type { ShipSpec } from '../../../../src/sim/ship';
 import { EncounterMonitor, CLEAR_FACTOR } from '../../../../src/sim/traffic/encounters';
 import { ShipKinematics } from '../../../../src/sim/traffic/kinematics';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 import { World } from '../../../../src/sim/world';
 
 const LAT0 = degToRad(6);

@@ -4,7 +4,7 @@ import { UniformCurrent } from '../../../../src/sim/current';
 import { EncounterMonitor } from '../../../../src/sim/traffic/encounters';
 import { ShipKinematics } from '../../../../src/sim/traffic/kinematics';
 import { relativeNE } from '../../../../src/sim/traffic/cpa';
-import { degToRad, knToMps, mpsToKn, radToDeg } from '../../../../src/sim/units';
+import { degToRad, knToMps, mpsToKn, radToDeg } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';
 
 const U = knToMps(15.5); // vlccSpec's speed

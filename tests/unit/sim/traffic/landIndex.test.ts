@@ -16,7 +16,7 @@ import { LandIndex } from '../../../../src/sim/traffic/landIndex';
 import { hullMeetsLand } from '../../../../src/sim/traffic/grounding';
 import { EncounterMonitor } from '../../../../src/sim/traffic/encounters';
 import { NomotoModel } from '../../../../src/sim/nomoto';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 import { World } from '../../../../src/sim/world';
 import { distanceRad } from '../../../../src/geo/spherical';
 

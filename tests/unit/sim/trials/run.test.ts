@@ -6,13 +6,13 @@ import { describe, expect, it } from 'vitest';
 import { World } from '../../../../src/sim/world';
 import { appendSample, emptyTrack, headwayMps } from '../../../../src/sim/trials/index';
 import { DEFAULT_SPEED_T_PRIME } from '../../../../src/sim/engine';
-import { knToMps } from '../../../../src/sim/units';
+import { knToMps } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';
 import { IDX_U } from '../../../../src/sim/mmg';
 import { buildWorld, validateScenario } from '../../../../src/io/scenario';
-import { shipFromForm } from '../../../../src/app/formScenario';
-import { FIELD_DEFS } from '../../../../src/ui/fieldDefs';
-import type { FieldValues } from '../../../../src/ui/fieldDefs';
+import { shipFromForm } from '../../../../src/app/form/formScenario';
+import { FIELD_DEFS } from '../../../../src/ui/form/fieldDefs';
+import type { FieldValues } from '../../../../src/ui/form/fieldDefs';
 
 describe('recorded speed after an engine order', () => {
   it('Nomoto VLCC ordered Stop: the track and the headway follow the speed decay, not 15.5 kn', () => {

@@ -7,7 +7,7 @@ import { runStoppingTrial, stoppingMetrics, stoppingTrialPlan } from '../../../.
 import { World } from '../../../../src/sim/world';
 import { UniformCurrent } from '../../../../src/sim/current';
 import type { ShipSpec } from '../../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';
 
 const U = knToMps(15.5);

@@ -15,7 +15,7 @@ import {
 } from '../../../../src/sim/trials/index';
 import { NomotoModel, nomotoIndices } from '../../../../src/sim/nomoto';
 import type { ShipSpec } from '../../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../../src/sim/units';
+import { degToRad, knToMps } from '../../../../src/units/units';
 
 const RAD = Math.PI / 180;
 

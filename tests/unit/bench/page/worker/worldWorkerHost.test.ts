@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { SimLoop } from '../../../../../src/app/loop';
+import { SimLoop } from '../../../../../src/app/run/loop';
 import { WorldWorkerHost } from '../../../../../bench/page/worker/worldWorkerHost';
 import { WorldWorkerClient, type WorldWorkerLike } from '../../../../../bench/page/worker/worldWorkerClient';
 import {
@@ -12,7 +12,7 @@ import {
   type ToWorldWorker,
 } from '../../../../../bench/page/worker/worldWorkerProtocol';
 import { buildWorld, loadScenario } from '../../../../../src/io/scenario';
-import { degToRad } from '../../../../../src/sim/units';
+import { degToRad } from '../../../../../src/units/units';
 import type { World } from '../../../../../src/sim/world';
 import { benchScenario } from '../../../../../bench/page/scenario';
 

@@ -1,0 +1,99 @@
+/**
+ * Imported files on the page: reads a GPX route or an AIS CSV the user picked,
+ * within the import size limit, as strict UTF-8, then hands the text to the pure parsers in
+ * io/import/. Errors come back as one message naming the file and what is wrong.
+ */
+import { parseAisCsv, skippedSummary, type AisImport } from '../../io/import/aisCsv';
+import { aisTrafficShips } from '../../io/import/aisScenario';
+import { gpxRoute, type GpxRoute, type XmlDocument } from '../../io/import/gpxRoute';
+import { MAX_IMPORT_FILE_BYTES, MIN_TRACK_SPACING_M } from '../../io/import/importLimits';
+import { ScenarioError, validateScenario, type Scenario, type ScenarioShip } from '../../io/scenario';
+import { fileSizeIssue } from '../../io/scenarioFileCheck';
+import { sToMin } from '../../units/units';
+
+async function readText(file: Blob): Promise<string> {
+  const tooBig = fileSizeIssue(file.size, MAX_IMPORT_FILE_BYTES);
+  if (tooBig) throw new Error(tooBig.replace('for a scenario file', 'for an imported file'));
+  try {
+    return new TextDecoder('utf-8', { fatal: true }).decode(await file.arrayBuffer());
+  } catch {
+    throw new Error('(file): is not UTF-8 text');
+  }
+}
+
+export async function readGpxRoute(file: Blob): Promise<GpxRoute> {
+  const doc = new DOMParser().parseFromString(await readText(file), 'application/xml');
+  const err = doc.getElementsByTagName('parsererror')[0];
+  if (err)
+    throw new Error(
+      `(file): is not well-formed XML (${(err.textContent ?? '').trim().split('\n')[0].slice(0, 160)})`,
+    );
+  return gpxRoute(doc as unknown as XmlDocument);
+}
+
+export async function readAisCsv(file: Blob): Promise<AisImport> {
+  return parseAisCsv(await readText(file));
+}
+
+export interface ImportDeps {
+  notify(message: string, kind?: 'info' | 'error'): void;
+}
+
+/** GPX → the autopilot panel's route (as if drawn), with a message saying what was read. */
+export async function importGpxRoute(
+  file: File,
+  d: ImportDeps & { setRoute(waypoints: GpxRoute['waypoints']): void; running: boolean },
+): Promise<GpxRoute | null> {
+  try {
+    const r = await readGpxRoute(file);
+    d.setRoute(r.waypoints);
+    const from =
+      r.source === 'rte'
+        ? `route${r.name ? ` "${r.name}"` : ''}`
+        : `track${r.name ? ` "${r.name}"` : ''} (${r.pointsRead} points thinned to waypoints ≥ ${MIN_TRACK_SPACING_M} m apart)`;
+    d.notify(
+      `${file.name}: ${r.waypoints.length} waypoints from its ${from}. ${d.running ? 'Press Follow route.' : 'Press Start, then Follow route.'}`,
+    );
+    return r;
+  } catch (e) {
+    d.notify(`${file.name} was not imported — ${(e as Error).message}. The route was not changed.`, 'error');
+    return null;
+  }
+}
+
+/**
+ * AIS CSV → recorded traffic ships queued beside the own ship and any queued ships, checked with
+ * them through the scenario rules; the skipped rows are counted in the message.
+ */
+export async function importAisTraffic(
+  file: File,
+  d: ImportDeps & {
+    ownShip(): ScenarioShip | null;
+    queued(): readonly ScenarioShip[];
+    /** Ends a run in progress (kept for Undo) before the queue changes. */
+    stopRun(): void;
+    replaceQueue(ships: readonly ScenarioShip[]): void;
+    loaded(s: Scenario): void;
+  },
+): Promise<void> {
+  try {
+    const own = d.ownShip();
+    if (!own) throw new Error('the form has invalid inputs: correct the marked fields first');
+    const imp = await readAisCsv(file);
+    const { ships, notes, spanS } = aisTrafficShips(imp);
+    if (ships.length === 0) throw new Error(`no vessel could be read (${skippedSummary(imp)})`);
+    const others = d.queued().filter((s) => s.model.type !== 'recorded');
+    const s = validateScenario({ version: 1, name: `AIS ${file.name}`, ships: [own, ...others, ...ships] });
+    d.stopRun();
+    d.replaceQueue(s.ships.slice(1));
+    d.loaded(s);
+    const t0 = new Date(imp.startUtcMs).toISOString().replace('.000Z', 'Z');
+    d.notify(
+      `${file.name}: ${ships.length} vessel(s) replay their AIS tracks from ${t0} (t = 0) for ${sToMin(spanS).toFixed(1)} min; ${skippedSummary(imp)}${notes.length ? `; ${notes.join('; ')}` : ''}. Press Start.`,
+      imp.rowsUsed < imp.rowsRead ? 'error' : 'info',
+    );
+  } catch (e) {
+    const msg = e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message;
+    d.notify(`${file.name} was not imported — ${msg}. Nothing was changed.`, 'error');
+  }
+}

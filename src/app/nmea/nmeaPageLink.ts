@@ -1,0 +1,69 @@
+/**
+ * Wires the NMEA link (nmeaLink.ts) into the page: the address from `?nmea=` (this page load only)
+ * or else the one saved in Settings; the status light in the header; a loud message once when the
+ * bridge cannot be reached or the connection drops; and a tick every animation frame, after the
+ * simulation loop's (it was started first), so the sentences follow the run's simulated time.
+ */
+import { parseBridgeUrl } from '../../io/nmea/bridgeUrl';
+import type { WorldSnapshot } from '../../sim/ship';
+import { NmeaLink, type NmeaLinkStatus } from './nmeaLink';
+
+export interface NmeaPageLinkOptions {
+  /** The status light (ui/nmeaStatus.ts). */
+  readonly light: { show(s: NmeaLinkStatus): void };
+  snapshot(): WorldSnapshot | null;
+  notify(message: string, kind?: 'info' | 'error'): void;
+  /** Takes this link's outage message off the error banner once connected again. */
+  clearProblem(): void;
+  /** The address saved in Settings ('' = off). */
+  readonly savedUrl: string;
+  /** The page's query string (location.search). */
+  readonly search: string;
+}
+
+export interface NmeaPageLink {
+  readonly link: NmeaLink;
+  /** The address in use at start ('' = off), for the Settings field. */
+  readonly initialUrl: string;
+  /** Uses a new address ('' = off), as entered in Settings. */
+  apply(text: string): void;
+}
+
+declare global {
+  interface Window {
+    /** The NMEA link's state and counters, read-only, for the end-to-end tests. */
+    __mtsNmea?: NmeaLink;
+  }
+}
+
+export function mountNmeaPageLink(o: NmeaPageLinkOptions): NmeaPageLink {
+  const light = o.light;
+  let hadProblem = false;
+  const link = new NmeaLink({
+    status: (s) => {
+      light.show(s);
+      // The light keeps saying it; the banner says it once per outage.
+      if (s.problem && !hadProblem) o.notify(s.message, 'error');
+      hadProblem = s.problem;
+      if (s.state === 'connected') {
+        o.clearProblem();
+        o.notify(s.message);
+      }
+    },
+  });
+  const apply = (text: string) => {
+    if (text.trim() === '') return link.setUrl(null);
+    const r = parseBridgeUrl(text);
+    if (r.ok) link.setUrl(r.url);
+    else link.refuse(r.message);
+  };
+  const initialUrl = new URLSearchParams(o.search).get('nmea') ?? o.savedUrl;
+  apply(initialUrl);
+  const frame = () => {
+    link.tick(o.snapshot());
+    requestAnimationFrame(frame);
+  };
+  requestAnimationFrame(frame);
+  window.__mtsNmea = link;
+  return { link, initialUrl, apply };
+}

@@ -1,0 +1,620 @@
+/**
+ * The run: composes the state machine (runState.ts), the one command path (helm.ts), what is
+ * recorded (recording.ts) and trials (trials.ts) around the frame loop, builds the world from the
+ * form (through the same scenario validation as files and the CLI), and publishes each frame's
+ * snapshot to the map, charts and readouts, which only read it.
+ */
+import type { CommandSource, HelmView, SimCommands } from './commands';
+import { DEFAULT_DT_S } from '../../sim/world';
+import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/rudder';
+import type { FieldValues } from '../form/formValues';
+import { commandTargets, ghostShipFor, shipFromForm } from '../form/formScenario';
+import { scheduleFor } from '../form/loadedScenario';
+import { Helm } from './helm';
+import { Telegraph, type EngineSource } from './telegraph';
+import { EnvironmentSettings } from '../form/environmentSettings';
+import { describeTrial, type LiveTrialResult, type TrialRequest } from '../trials/liveTrial';
+import { SimLoop, isTimeScale, nextTimeScale } from './loop';
+import { RunRecording } from '../record/recording';
+import { restoredWorld, takeRunCheckpoint, type RunCheckpoint } from '../persist/runRestore';
+import { RunStateMachine, type RunState } from './runState';
+import { ShipQueue } from './shipQueue';
+import { scenarioShips } from '../../io/trafficScenario';
+import { showTrialOnMap } from '../trials/trialMap';
+import { TrialRunner, type TrialEvent } from '../trials/trials';
+import {
+  engageOwnAutopilot,
+  ownAutopilotStatus,
+  releaseOwnAutopilot,
+  type OwnAutopilotRequest,
+  type OwnAutopilotStatus,
+} from '../autopilot/ownAutopilot';
+import {
+  ScenarioError,
+  buildWorld,
+  recordedScenario,
+  validateScenario,
+  type Scenario,
+  type ScenarioShip,
+} from '../../io/scenario';
+import type { World } from '../../sim/world';
+import type { LandIndex } from '../../sim/traffic/landIndex';
+import type { WorldSnapshot } from '../../sim/ship';
+import { ColumnarSnapshot } from '../../sim/columnarSnapshot';
+import type { MutableTrack } from '../../sim/trials/index';
+import { degToRad, radToDeg } from '../../units/units';
+import type { MapView } from '../../map/mapView';
+import { sphericalGeodesy } from '../../geo/spherical';
+
+export type { RunState } from './runState';
+export type { TrialEvent } from '../trials/trials';
+
+/** Said whenever an action needs the form and some field is invalid. */
+export const INVALID_INPUTS_MESSAGE = 'Some inputs are invalid: correct the marked fields first.';
+
+/** The own ship's recorded run (every step), for identification and overlays. */
+export interface OwnRecord {
+  readonly track: MutableTrack;
+  readonly name: string;
+  readonly modelType: string;
+  readonly lengthM: number;
+  readonly start: { readonly latDeg: number; readonly lngDeg: number };
+  /** True when the record stopped growing at its cap (MAX_RECORD_SAMPLES). */
+  readonly truncated: boolean;
+}
+
+export interface ControllerViews {
+  map(): MapView;
+  charts: { record(s: WorldSnapshot): void; render(): void; reset(): void };
+  readouts: {
+    update(s: WorldSnapshot['ships'][number] | null, fromStartM: number, rudderMaxDeg: number): void;
+  };
+  /** Per-frame hook for input polling (gamepads). */
+  poll(nowMs: number): void;
+  /** Shows a message to the user; kind "error" for refused actions. */
+  notify(message: string, kind?: 'info' | 'error'): void;
+  /** State changed: toolbar labels, form read-only, etc. */
+  stateChanged(state: RunState): void;
+  /** The helm as published changed (command, limit, who holds it): the form field and panels show it. */
+  helmChanged(helm: HelmView): void;
+  /** The queued ships changed (the "Other ships" list). */
+  queueChanged(ships: readonly ScenarioShip[]): void;
+  follow(on: boolean): void;
+  timeScaleChanged(scale: number): void;
+  /** The map's size in CSS pixels (to zoom a finished trial into view). */
+  mapSize(): { widthPx: number; heightPx: number };
+}
+
+/** Controller.beforeLoad's record (opaque to callers). */
+export interface LoadedState {
+  readonly template: Controller['template'];
+  readonly environment: EnvironmentSettings['value'];
+  readonly queue: readonly ScenarioShip[];
+  readonly order: string;
+  readonly astern: boolean;
+}
+
+export class Controller implements SimCommands {
+  /** Ships queued beside the form's ship. */
+  readonly queue: ShipQueue;
+  /** The one engine-order path (app/run/telegraph.ts); its view is read back from the world. */
+  readonly telegraph = new Telegraph();
+  /** Current and wind for the next Start (the Environment panel; a loaded file's). */
+  readonly environment = new EnvironmentSettings();
+  private readonly run: RunStateMachine;
+  private readonly helmPath = new Helm();
+  private readonly recording = new RunRecording();
+  private readonly trials: TrialRunner;
+  private readonly loop: SimLoop;
+  private world: World | null = null;
+  private scenario: Scenario | null = null;
+  private snapshot: WorldSnapshot | null = null;
+  private following = false;
+  /** The own ships' autopilot is on (ownAutopilot.ts), and the command you had given before it. */
+  private autopilotOn = false;
+  private manualDegBeforePilot = 0;
+  private shownHelm: HelmView | null = null;
+  /** The loaded file's ship 0 and step (loadedScenario.ts), or null: the form alone describes ship 0. */
+  private template: {
+    readonly ship: ScenarioShip;
+    readonly dtS: number;
+    /** The file's top-level "encounters" thresholds, kept for the run and Save. */
+    readonly encounters?: Scenario['encounters'];
+  } | null = null;
+
+  constructor(private readonly views: ControllerViews) {
+    this.queue = new ShipQueue((ships) => views.queueChanged(ships));
+    this.run = new RunStateMachine((s) => {
+      this.loop.paused = s !== 'running';
+      views.stateChanged(s);
+    });
+    this.trials = new TrialRunner(
+      this.helmPath,
+      (result) => this.trialFinished(result),
+      (order) => this.telegraph.order('trial', order),
+    );
+    this.loop = new SimLoop({
+      beforeSteps: (now) => views.poll(now),
+      afterStep: (w) => {
+        this.recording.afterStep(w);
+        this.trials.observe(w);
+      },
+      afterSteps: (_now, steps) => {
+        if (this.world && (steps > 0 || !this.snapshot)) this.publish();
+        views.charts.render();
+      },
+      dropped: (droppedS, caughtUpS) =>
+        views.notify(
+          `The page was in the background or stalled: the ship sailed on for ${caughtUpS.toFixed(1)} s of simulated time, ` +
+            `then ${droppedS.toFixed(1)} s were skipped (the simulation waits while the page cannot run).`,
+        ),
+      failed: (e) => {
+        console.error(e);
+        views.notify(`Drawing a frame failed (${(e as Error).message}); the simulation goes on.`, 'error');
+      },
+    });
+    this.loop.run();
+  }
+
+  get state(): RunState {
+    return this.run.state;
+  }
+
+  get currentSnapshot(): WorldSnapshot | null {
+    return this.snapshot;
+  }
+
+  /** The running world, read-only for observers such as the encounter monitor (null when idle). */
+  get currentWorld(): World | null {
+    return this.world;
+  }
+
+  /** The ships of the run going now (null when idle), read-only: a late start-on-land check reads them. */
+  get runShips(): readonly ScenarioShip[] | null {
+    return this.world ? (this.scenario?.ships ?? null) : null;
+  }
+
+  /** Ship 0's name in a loaded file (null: the form's own ship). */
+  get loadedShipName(): string | null {
+    return this.template?.ship.name ?? null;
+  }
+
+  /** The encounter thresholds of the run (or, idle, of the loaded file); {} means the defaults. */
+  get encounterSettings(): NonNullable<Scenario['encounters']> {
+    return this.scenario?.encounters ?? this.template?.encounters ?? {};
+  }
+
+  get timeScale(): number {
+    return this.loop.timeScale;
+  }
+
+  get isFollowing(): boolean {
+    return this.following;
+  }
+
+  // ---- commands (SimCommands) -----------------------------------------------------------------
+
+  setRudderCommandDeg(deg: number, source: CommandSource): void {
+    if (this.helmPath.command(source, degToRad(deg))) this.publishHelm();
+  }
+
+  helm(): HelmView {
+    return this.helmPath.view();
+  }
+
+  /** An engine order (telegraph) from `source`; refused with a message naming why (nothing changed). */
+  setEngineOrder(order: string, source: EngineSource): void {
+    this.engineResult(this.engineHeld() ?? this.telegraph.order(source, order));
+  }
+
+  /** One telegraph notch ahead (+1) or astern (−1). */
+  engineStep(dir: 1 | -1, source: EngineSource): void {
+    this.engineResult(this.engineHeld() ?? this.telegraph.step(source, dir));
+  }
+
+  /** A throttle axis position, −1 (full astern) … +1 (full ahead). */
+  engineThrottle(value: number, source: EngineSource): void {
+    if (!this.engineHeld()) this.engineResult(this.telegraph.throttle(source, value));
+  }
+
+  /** Why the engine takes no order now (a trial, or a replay playing the recorded orders), or null. */
+  private engineHeld(): string | null {
+    if (this.trials.active) return 'engine order: the trial holds the engine; stop the trial first';
+    if (this.helmPath.view().heldBy === 'replay')
+      return 'engine order: the replay plays the recorded orders; close the replay first';
+    return null;
+  }
+
+  private engineResult(refused: string | null): void {
+    if (refused) this.views.notify(`${refused[0].toUpperCase()}${refused.slice(1)}.`, 'error');
+  }
+
+  /**
+   * Switches the own ships' autopilot on (heading hold at the present heading, or a route; it holds
+   * the helm, so the manual sources are off) or off (null: the rudder command you had given before
+   * it took the helm takes over at once). Refused with a message before a start or during a trial.
+   * The pilots steer inside World.step through the world's command path (sim/autopilot).
+   */
+  setAutopilot(req: OwnAutopilotRequest | null): boolean {
+    const w = this.world;
+    if (req === null) {
+      if (w && this.scenario && this.autopilotOn) {
+        releaseOwnAutopilot(w, commandTargets(this.scenario.ships));
+        this.helmPath.release();
+        this.helmPath.command('form', degToRad(this.manualDegBeforePilot));
+        this.publishHelm();
+      }
+      this.autopilotOn = false;
+      return true;
+    }
+    if (!w || !this.scenario) {
+      this.views.notify('Start the ship first: the autopilot steers a running ship.', 'error');
+      return false;
+    }
+    if (this.trials.active) {
+      this.views.notify('The trial’s automatic helmsman has the helm: stop the trial first.', 'error');
+      return false;
+    }
+    if (this.helmPath.view().heldBy === 'replay') {
+      this.views.notify('A replay has the helm: close the replay first.', 'error');
+      return false;
+    }
+    try {
+      engageOwnAutopilot(w, commandTargets(this.scenario.ships), req);
+    } catch (e) {
+      this.views.notify(`The autopilot could not engage: ${(e as Error).message}.`, 'error');
+      return false;
+    }
+    if (!this.autopilotOn) this.manualDegBeforePilot = this.helmPath.view().commandDeg;
+    this.autopilotOn = true;
+    this.helmPath.hold('autopilot');
+    this.publishHelm();
+    return true;
+  }
+
+  /** The own ship's autopilot as the panel shows it (null: off). */
+  autopilotStatus(): OwnAutopilotStatus | null {
+    return this.world && this.autopilotOn ? ownAutopilotStatus(this.world, 0) : null;
+  }
+
+  togglePause(): void {
+    this.run.dispatch('togglePause');
+  }
+
+  setTimeScale(scale: number): void {
+    if (!isTimeScale(scale)) return;
+    this.loop.timeScale = scale;
+    this.views.timeScaleChanged(scale);
+  }
+
+  timeScaleUp(): void {
+    this.setTimeScale(nextTimeScale(this.loop.timeScale, 1));
+  }
+
+  timeScaleDown(): void {
+    this.setTimeScale(nextTimeScale(this.loop.timeScale, -1));
+  }
+
+  toggleFollow(): void {
+    this.setFollow(!this.following);
+  }
+
+  setFollow(on: boolean): void {
+    this.following = on;
+    this.views.map().setFollow(on);
+    this.views.follow(on);
+  }
+
+  // ---- the run ----------------------------------------------------------------------------------
+
+  /**
+   * A loaded scenario (validated): Start will replay it exactly — its ship 0 (shown in the form by
+   * the caller) keeps the file's schedule after t = 0, rudder limit, name and role, the run the
+   * file's dtS; the other ships are queued as they are.
+   */
+  /** The coastline for generated traffic (the encounter worker's index, once built): the CLI's ships. */
+  land: LandIndex | null = null;
+
+  useScenario(s: Scenario): void {
+    this.template = { ship: s.ships[0], dtS: s.dtS, encounters: s.encounters };
+    this.environment.set(s.environment);
+    this.telegraph.setIdleAstern(s.ships[0].model.type === 'mmg');
+    const atStart = (s.ships[0].engineCommands ?? []).filter((c) => c.atS <= 0).pop();
+    if (!this.world) this.telegraph.order('control', atStart?.order ?? 'full_ahead');
+    // The file's other ships, then its generated traffic (same seed, same ships).
+    this.queue.replace(scenarioShips(s, this.land).slice(1));
+    this.helmPath.setIdleLimit(degToRad(s.ships[0].rudder.maxDeg));
+  }
+
+  /** What useScenario changes, to put back if the load is undone (a start on land found late). */
+  beforeLoad(): LoadedState {
+    const t = this.telegraph.view();
+    return {
+      template: this.template,
+      environment: this.environment.value,
+      queue: this.queue.list.slice(),
+      order: t.order,
+      astern: t.asternAvailable,
+    };
+  }
+
+  /** Undoes a useScenario (idle): the template, environment, engine order and queue before it. */
+  restoreLoaded(st: LoadedState): void {
+    this.template = st.template;
+    this.environment.set(st.environment);
+    this.telegraph.setIdleAstern(st.astern);
+    if (!this.world) this.telegraph.order('control', st.order);
+    this.queue.replace(st.queue);
+    this.helmPath.setIdleLimit(degToRad(st.template?.ship.rudder.maxDeg ?? DEFAULT_MAX_RUDDER_DEG));
+  }
+
+  /**
+   * The scenario this form would run: ship 0 from the form (model as picked; with a loaded file's
+   * schedule, limit, name and role), its ghost if asked for, then the queued ships (a queued ghost
+   * of ship 0 gives way to the form's). `commands` overrides ship 0's schedule (a trial gives none).
+   */
+  scenarioFromForm(v: FieldValues, commands?: ScenarioShip['rudderCommands']): Scenario {
+    const t = this.template?.ship ?? null;
+    const formShip = shipFromForm(v, commands ?? scheduleFor(v.rudderCommandDeg, t));
+    const engine = [
+      ...(commands ? [] : this.telegraph.startCommands()),
+      ...(t?.engineCommands ?? []).filter((c) => c.atS > 0),
+    ];
+    const withEngine = engine.length ? { ...formShip, engineCommands: engine } : formShip;
+    const ship: ScenarioShip = t
+      ? { ...withEngine, name: t.name, role: t.role, rudder: { ...formShip.rudder, maxDeg: t.rudder.maxDeg } }
+      : withEngine;
+    const environment = this.environment.value;
+    const ghosts = v.ghost ? [ghostShipFor(ship, v)] : [];
+    return validateScenario({
+      version: 1,
+      name: 'Interactive run',
+      dtS: this.template?.dtS ?? DEFAULT_DT_S,
+      ...(environment ? { environment } : {}),
+      ships: [ship, ...ghosts, ...this.queue.list.filter((s) => !(v.ghost && s.ghostOf === 0))],
+      ...(this.template?.encounters ? { encounters: this.template.encounters } : {}),
+    });
+  }
+
+  /** Start (from idle) with the form's values; returns false with a message if refused. */
+  start(v: FieldValues | null): boolean {
+    if (this.state !== 'idle') return false;
+    if (!v) {
+      this.views.notify(INVALID_INPUTS_MESSAGE, 'error');
+      return false;
+    }
+    try {
+      this.startScenario(this.scenarioFromForm(v), 0);
+      return true;
+    } catch (e) {
+      this.views.notify(e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message, 'error');
+      return false;
+    }
+  }
+
+  /**
+   * Runs a (validated) scenario, optionally fast-forwarded to `stepCount` (restoring a reload) —
+   * from checkpoint `from` when given (runRestore.ts: `scenario` is then the recorded run, replayed
+   * only after the checkpoint; the trail and graphs start there), else re-simulated from t = 0.
+   * Throws if the checkpoint cannot be restored.
+   */
+  startScenario(scenario: Scenario, stepCount: number, paused = false, from?: RunCheckpoint): void {
+    if (this.state !== 'idle') this.reset();
+    const map = this.views.map();
+    map.clear();
+    this.views.charts.reset();
+    map.setAnnotations([]);
+    const restore = from && from.stepCount <= stepCount ? from : undefined;
+    const world = restore
+      ? restoredWorld(restore, scenario, stepCount, { geodesy: map.geodesy })
+      : buildWorld(scenario, { geodesy: map.geodesy });
+    // the CLI's columns: sog_kn,cog_deg once the scenario has an environment (io/trackCsv.ts)
+    this.recording.start(world, scenario.environment !== undefined);
+    // Fast-forward in 1 s chunks so the trail and the graphs get their history.
+    const chunk = Math.round(1 / world.dtS);
+    while (world.stepCount < stepCount) {
+      const n = Math.min(chunk, stepCount - world.stepCount);
+      for (let k = 0; k < n; k++) {
+        world.step();
+        this.recording.afterStep(world);
+      }
+      const s = new ColumnarSnapshot(world);
+      map.update(s);
+      this.views.charts.record(s);
+    }
+    this.world = world;
+    this.scenario = restore?.scenario ?? scenario;
+    this.autopilotOn = restore?.autopilotOn ?? false;
+    if (restore) {
+      this.manualDegBeforePilot = restore.manualDegBeforePilot;
+      // The Environment panel shows (and the next Start keeps) the restored run's environment.
+      this.environment.set(restore.scenario.environment);
+    }
+    this.helmPath.attach(world, commandTargets(this.scenario.ships));
+    if (this.autopilotOn) this.helmPath.hold('autopilot');
+    this.telegraph.attach(world, commandTargets(this.scenario.ships));
+    // The Environment panel shows the run's environment (a restored run's too); Reset keeps it for the next Start.
+    this.environment.set(this.scenario.environment);
+    this.loop.setWorld(world);
+    this.run.dispatch(paused ? 'startPaused' : 'start');
+    this.publish();
+  }
+
+  reset(): void {
+    this.trials.stop('reset');
+    this.autopilotOn = false;
+    this.loop.setWorld(null);
+    this.helmPath.attach(null);
+    this.telegraph.attach(null);
+    this.world = null;
+    this.scenario = null;
+    this.snapshot = null;
+    const map = this.views.map();
+    map.setAnnotations([]);
+    map.clear();
+    this.views.charts.reset();
+    this.views.readouts.update(null, 0, this.helmPath.view().maxDeg);
+    this.run.dispatch('reset');
+    this.publishHelm();
+  }
+
+  /** The run so far as a scenario (rudder commands as received) — for saving and reload. */
+  recorded(): { scenario: Scenario; stepCount: number } | null {
+    if (!this.world || !this.scenario) return null;
+    return { scenario: recordedScenario(this.scenario, this.world), stepCount: this.world.stepCount };
+  }
+
+  /**
+   * Moves the running world to another state of the same run (a replay's jump, replay.ts): `move`
+   * changes the world; the trail, graphs and track record start again from there.
+   */
+  rewind(move: (world: World) => void): void {
+    const w = this.world;
+    if (!w) return;
+    move(w);
+    const map = this.views.map();
+    map.clear();
+    this.views.charts.reset();
+    this.recording.start(w, this.scenario?.environment !== undefined);
+    this.publish();
+  }
+
+  /** A replay holds the helm while it is open (the manual sources and the autopilot are off). */
+  setReplayHold(on: boolean): void {
+    if (on) this.helmPath.hold('replay');
+    else if (this.helmPath.view().heldBy === 'replay') this.helmPath.release();
+    this.publishHelm();
+  }
+
+  /** The run now as an exact checkpoint (runRestore.ts), for reload and Undo; null when idle. */
+  checkpoint(): RunCheckpoint | null {
+    if (!this.world || !this.scenario) return null;
+    return takeRunCheckpoint(this.world, this.scenario, this.autopilotOn, this.manualDegBeforePilot);
+  }
+
+  trackCsv(): string {
+    return this.recording.trackCsv();
+  }
+
+  /** Track CSV rows the run holds, all ships (the long-run benchmark's figure). */
+  recordedRows(): number {
+    return this.recording.trackRowCount;
+  }
+
+  /** What "Export track CSV" left out to keep memory bounded (trackRecorder.ts), or null. */
+  trackCsvNote(): string | null {
+    return this.recording.trackCsvNote();
+  }
+
+  /** The own ship's run so far, every step (null before a start). */
+  ownRecord(): OwnRecord | null {
+    if (!this.world || !this.scenario) return null;
+    const own = this.scenario.ships[0];
+    return {
+      track: this.recording.ownTrackCopy(),
+      name: own.name,
+      modelType: own.model.type,
+      lengthM: own.lengthM,
+      start: { latDeg: own.start.latDeg, lngDeg: own.start.lngDeg },
+      truncated: this.recording.ownTruncated,
+    };
+  }
+
+  /** After a map provider change: the running world keeps its own geodesy; just redraw. */
+  redraw(): void {
+    if (this.snapshot) this.views.map().update(this.snapshot);
+  }
+
+  // ---- trials -----------------------------------------------------------------------------------
+
+  /** Subscribes to trial events; returns the unsubscribe function. */
+  onTrialEvent(handler: (e: TrialEvent) => void): () => void {
+    return this.trials.onEvent(handler);
+  }
+
+  /** The trial now running (null if none, or once it has finished). */
+  get activeTrial(): TrialRequest | null {
+    return this.trials.active;
+  }
+
+  /** Progress of the running trial: simulated time and heading change, or null. */
+  trialProgress(): { tS: number; headingChangeDeg: number } | null {
+    const change = this.trials.headingChangeDeg();
+    if (change === null || !this.world) return null;
+    return { tS: this.world.tS, headingChangeDeg: change };
+  }
+
+  /**
+   * Starts a trial from the form's start and ship (any run in progress is reset first); the
+   * automatic helmsman holds the helm until the trial ends (then the run pauses) or is stopped.
+   */
+  startTrial(v: FieldValues | null, request: TrialRequest): boolean {
+    if (!v) {
+      this.views.notify(INVALID_INPUTS_MESSAGE, 'error');
+      return false;
+    }
+    try {
+      const scenario = this.scenarioFromForm(v, []);
+      this.startScenario(scenario, 0);
+      this.trials.begin(this.world!, scenario.ships[0], request, this.recording.ownTrack);
+      this.publishHelm();
+      return true;
+    } catch (e) {
+      this.reset();
+      this.views.notify(
+        `The trial could not start: ${e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message}`,
+        'error',
+      );
+      return false;
+    }
+  }
+
+  /** Stops the running trial; the ship sails on and the rudder is yours again. */
+  stopTrial(reason = 'stopped'): void {
+    this.trials.stop(reason);
+    this.publishHelm();
+  }
+
+  private trialFinished(result: LiveTrialResult): void {
+    // The trial is over: hold the picture (Resume sails on, with the rudder yours again).
+    this.run.dispatch('hold');
+    showTrialOnMap(this.views.map(), result, this.following ? null : this.views.mapSize());
+    this.publishHelm();
+    this.views.notify(
+      `Trial finished (${describeTrial(result.request)}) at t = ${(this.world?.tS ?? 0).toFixed(1)} s: results in the Trials panel.`,
+    );
+  }
+
+  // ---- publishing -------------------------------------------------------------------------------
+
+  /** Tells the views the helm as published, when it changed. */
+  private publishHelm(): void {
+    const h = this.helmPath.view();
+    const last = this.shownHelm;
+    if (last && last.commandDeg === h.commandDeg && last.maxDeg === h.maxDeg && last.heldBy === h.heldBy)
+      return;
+    this.shownHelm = h;
+    this.views.helmChanged(h);
+  }
+
+  private publish(): void {
+    const w = this.world;
+    if (!w || !this.scenario) return;
+    // Columns for every ship, objects only for those asked for (own, selected, charted).
+    const snap = new ColumnarSnapshot(w);
+    this.snapshot = snap;
+    const map = this.views.map();
+    map.update(snap);
+    this.views.charts.record(snap);
+    const own = snap.ship(0)!;
+    const start = this.scenario.ships[0].start;
+    const geodesy = map.geodesy ?? sphericalGeodesy;
+    const from = geodesy.computeDistanceBetween(
+      { lat: start.latDeg, lng: start.lngDeg },
+      { lat: own.latDeg, lng: own.lngDeg },
+    );
+    this.views.readouts.update(own, from, radToDeg(w.spec(0).rudder.maxRad));
+    this.publishHelm();
+    this.telegraph.publish();
+  }
+}

@@ -1,0 +1,475 @@
+/**
+ * Wiring of the page at traffic scale: the Traffic table, Selected ships, Alarms and
+ * "Generate traffic", the map's traffic styling (trails for own and selected ships only), ship
+ * selection from the map or the table, and fitting the map to a loaded scenario.
+ *
+ * Data flow stays one way: once per animation frame this reads the controller's latest snapshot
+ * (or, before Start, a preview of the queued ships at their starts, which it also draws on the
+ * map); the table and panels are written at TABLE_HZ, not every frame. Selection and the alarm
+ * setting are page state here; the only commands it gives are Pause (on an alarm, when asked) and
+ * the queue edits (remove a queued ship, generated traffic).
+ */
+import type { Controller } from '../run/controller';
+import { toAlarmEvents, type AlarmEvent } from './alarms';
+import { buildTrafficRows, fillKinematics, TrafficRows } from './trafficRows';
+import { shipFromForm } from '../form/formScenario';
+import { validateScenario, ScenarioError, type Scenario, type ScenarioShip } from '../../io/scenario';
+import { scenarioShips } from '../../io/trafficScenario';
+import { DEFAULT_ENCOUNTERS, type TrafficEvent } from '../../sim/traffic/encounters';
+import { EncounterClient } from './encounterClient';
+import { RUN_TRAFFIC_UNCHECKED, trafficWithLand, type TrafficAgain } from './trafficWithLand';
+import { frameSlot } from '../../frame/frameSlot';
+import type { MapView } from '../../map/mapView';
+import { boundsOfPoints, withMinSpan } from '../../map/traffic/bounds';
+import { ShipColumns, readShipColumns } from '../../map/traffic/shipColumns';
+import type { ShipSnapshot, WorldSnapshot } from '../../sim/ship';
+import { isOwnShip, ownShipIndices, shipCountOf, shipOf } from '../../sim/snapshotAccess';
+import type { FieldValues } from '../form/formValues';
+import type { SelectedShipValues, TrafficPanels, TrafficSpec } from './trafficPanels';
+
+/** Table and panel refreshes per second (bounded: the DOM is not written every frame). */
+export const TABLE_HZ = 3;
+/** The map fitted to a single ship shows at least this much sea, m. */
+const MIN_FIT_SPAN_M = 3000;
+/** Events drawn on the map at once (the newest; the Alarms list keeps as many). */
+const MAX_EVENT_MARKERS = 200;
+/** Up to this many ships, all are trailed and charted (a compare run); beyond, own + selected only. */
+const SMALL_FLEET = 10;
+/** Most ships charted beside the own ship. */
+const MAX_SELECTED = 6;
+/** Events the page keeps for the map and "Show" (the newest; the Alarms list counts them all). */
+const MAX_KEPT_EVENTS = 2000;
+
+export interface TrafficViewDeps {
+  readonly controller: Controller;
+  map(): MapView;
+  /** Tells the charts which ships to draw: the own ship(s) and the selected ones only. */
+  chartShips(indices: readonly number[] | null): void;
+  readonly panels: TrafficPanels;
+  /** The form's values (the own ship before Start), or null while invalid. */
+  formValues(): FieldValues | null;
+  notify(message: string, kind?: 'info' | 'error'): void;
+  /** The queue of extra ships changed (re-render whatever lists it). */
+  queueChanged(): void;
+}
+
+export interface TrafficView {
+  /** A scenario was loaded (file or generated): fit the map to its ships. */
+  scenarioLoaded(s: Scenario): void;
+  /** Fits the map to the ships shown now (running, or queued before Start). */
+  fitToShips(): void;
+  selected(): readonly number[];
+  /** Table row elements in the DOM (for tests). */
+  tableDomRows(): number;
+  /**
+   * The CLI's message for each ship whose start is on land ([] when none; null when the coastline
+   * could not be loaded). Waits for the coastline index if it is still being built.
+   */
+  startsOnLand(ships: readonly ScenarioShip[], fileShips?: number): Promise<string[] | null>;
+  /** The encounter worker's figures (for tests and the bench). */
+  encounterStats(): { checks: number; skipped: number; lastCheckMs: number; land: string; landEdges: number };
+}
+
+declare global {
+  interface Window {
+    /** Read-only handle for the end-to-end tests. */
+    __mtsTraffic?: TrafficView;
+  }
+}
+
+export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
+  const { controller } = deps;
+  const { table, alarms, selected: selectedPanel, generate } = deps.panels;
+
+  const cols = new ShipColumns();
+  const rows = new TrafficRows();
+  /**
+   * The run's encounter monitor, in a worker (alarms, collisions, groundings; CPA/TCPA per ship):
+   * a new monitor for each run; before Start the same checks on the queue (CPA/TCPA only).
+   */
+  const encounters = new EncounterClient();
+  encounters.onEvents = (fresh, _tS, more) => onMonitorEvents(fresh, more);
+  encounters.onFailure = (message) => deps.notify(message, 'error');
+  // Traffic is generated on water with the coastline, as by the CLI (same seed, same ships).
+  encounters.onLand = () => {
+    controller.land = encounters.land;
+    regenerateWithLand();
+  };
+  let lastCheckS = -Infinity;
+  /** The preview's check could not be posted (a check was in flight): post it when free. */
+  let previewPending = false;
+  /** The thresholds: the scenario file's "encounters", else the defaults. */
+  const settings = () => controller.encounterSettings;
+  let nextEventId = 1;
+  const events: AlarmEvent[] = [];
+  let selection: number[] = [];
+  let shownEvent: number | null = null;
+  let lastSnapshot: WorldSnapshot | null = null;
+  let lastTableMs = -Infinity;
+  let lastStep = -1;
+  let styledMap: MapView | null = null;
+  /** The ship style last given to the map (trailed | selected), to tell it only changes. */
+  let styleKey = '';
+  let preview: WorldSnapshot | null = null;
+  let previewKey = '';
+  let previewForMap: WorldSnapshot | null = null;
+  let lastQueue: readonly ScenarioShip[] | null = null;
+  let pendingFit = false;
+  /** Traffic generated before the coastline came, and the queue it made (null: none pending). */
+  let generatedWithoutLand: { s: Scenario; queue: readonly ScenarioShip[] } | null = null;
+
+  // The running page's snapshot is columnar: these read it without building every ship's object.
+  const ownIndices = (snap: WorldSnapshot | null): number[] => ownShipIndices(snap);
+
+  /**
+   * The map's ship style, the charted ships and the table's selection — each told only when it
+   * changed (a restyle per encounter answer would redraw the traffic canvas and refill the table
+   * for nothing) — and the event markers.
+   */
+  function restyle(): void {
+    const map = deps.map();
+    const newMap = styledMap !== map;
+    if (newMap) map.onShipClick((i) => select(i, false));
+    styledMap = map;
+    // A small fleet (a compare run, an encounter example) keeps every ship's trail on the map.
+    const count = shipCountOf(lastSnapshot);
+    const ownShips = ownIndices(lastSnapshot);
+    const trailed = count <= SMALL_FLEET ? [...Array(count).keys()] : ownShips;
+    const style = { trailed: trailed.length ? trailed : [0], selected: selection.slice() };
+    const key = `${style.trailed.join(',')}|${style.selected.join(',')}`;
+    if (newMap || key !== styleKey) map.setShipStyle(style);
+    styleKey = key;
+    // The graphs chart the own ships and the selected ones only: no selection → the
+    // charts' own default (the own ships). A compare ship from "Add ship" is an own ship.
+    deps.chartShips(
+      selection.length ? [...new Set([...(ownShips.length ? ownShips : [0]), ...selection])] : null,
+    );
+    showEvents();
+    table.setSelected(new Set(selection));
+  }
+
+  /** The newest MAX_EVENT_MARKERS on the map (as in the list), and the one last shown. */
+  function showEvents(): void {
+    const map = deps.map();
+    const recent = events.slice(-MAX_EVENT_MARKERS);
+    const shown = events.find((e) => e.id === shownEvent);
+    if (shown && !recent.includes(shown)) recent.push(shown);
+    map.setEventMarkers(
+      recent.map((e) => ({ id: e.id, kind: e.kind, latDeg: e.latDeg, lngDeg: e.lngDeg })),
+      shownEvent,
+    );
+  }
+
+  function select(index: number, additive: boolean): void {
+    const at = selection.indexOf(index);
+    if (additive) {
+      if (at >= 0) selection.splice(at, 1);
+      else selection.push(index);
+    } else selection = at >= 0 && selection.length === 1 ? [] : [index];
+    // The own ship is always charted and shown; selecting it means nothing more.
+    selection = selection.filter((i) => !isOwnShip(lastSnapshot, i));
+    if (selection.length > MAX_SELECTED) selection = selection.slice(-MAX_SELECTED);
+    restyle();
+    refreshPanels(true);
+  }
+
+  table.onSelect(select);
+  selectedPanel.onDeselect((i) => {
+    selection = selection.filter((s) => s !== i);
+    restyle();
+    refreshPanels(true);
+  });
+  selectedPanel.onRemove((i) => {
+    // Before Start the preview's ship i ≥ 1 is the queue's entry i − 1.
+    if (controller.state !== 'idle' || i < 1 || i > controller.queue.list.length) return;
+    const name = controller.queue.list[i - 1].name;
+    controller.queue.remove(i - 1);
+    selection = [];
+    deps.queueChanged();
+    deps.notify(`Removed ${name}.`);
+    restyle();
+  });
+
+  alarms.onShow((e) => {
+    shownEvent = e.id;
+    deps.map().panTo({ lat: e.latDeg, lng: e.lngDeg });
+    if (e.otherIndex !== undefined && !selection.includes(e.otherIndex)) select(e.otherIndex, true);
+    else restyle();
+  });
+
+  generate.onGenerate((spec) => generateTraffic(spec));
+
+  function generateTraffic(spec: TrafficSpec): void {
+    const v = deps.formValues();
+    if (!v) return deps.notify('Some inputs are invalid: correct the marked fields first.', 'error');
+    const own = controller.scenarioFromForm(v).ships[0];
+    let s: Scenario;
+    try {
+      s = validateScenario({ version: 1, name: 'Generated traffic', ships: [own], traffic: spec });
+    } catch (e) {
+      const msg = e instanceof ScenarioError ? e.issues.join('; ') : (e as Error).message;
+      return deps.notify(`Traffic was not generated — ${msg}.`, 'error');
+    }
+    let ships: ScenarioShip[];
+    try {
+      ships = scenarioShips(s, encounters.land);
+    } catch (e) {
+      return deps.notify(`Traffic was not generated — ${(e as Error).message}.`, 'error');
+    }
+    if (controller.state !== 'idle') controller.reset();
+    controller.queue.replace(ships.slice(1));
+    lastQueue = controller.queue.list;
+    // Generated before the coastline index was ready: generated again on water when it comes.
+    generatedWithoutLand = encounters.land ? null : { s, queue: controller.queue.list };
+    deps.queueChanged();
+    deps.notify(`Generated ${ships.length - 1} ships (seed ${spec.seed}). Press Start.`);
+    scenarioLoaded(s);
+  }
+
+  /**
+   * The coastline index arrived: traffic generated without it is generated again with it (same
+   * seed, now the CLI's ships, none on land), as a loaded file's traffic is (trafficWithLand.ts:
+   * while idle and the queue is still that traffic; a run with it is told it was not checked).
+   * The map is not fitted again: same area, and the user may have moved the view meanwhile.
+   */
+  function regenerateWithLand(): void {
+    const g = generatedWithoutLand;
+    generatedWithoutLand = null;
+    if (!g || !encounters.land) return;
+    let again: TrafficAgain;
+    try {
+      again = trafficWithLand(controller.queue, g.queue, g.s, encounters.land, controller.runShips);
+    } catch (e) {
+      return deps.notify(
+        `Traffic was not generated again with the coastline — ${(e as Error).message}.`,
+        'error',
+      );
+    }
+    if (again.kind === 'running') return deps.notify(RUN_TRAFFIC_UNCHECKED, 'error');
+    if (again.kind === 'kept') return;
+    lastQueue = controller.queue.list;
+    deps.queueChanged();
+    deps.notify(
+      `Generated ${again.ships.length - 1} ships (seed ${g.s.traffic?.seed}) again, now with the coastline: the CLI's ships, none on land. Press Start.`,
+    );
+    scenarioLoaded(g.s, false);
+  }
+
+  /** Snapshot-shaped preview of the queued ships at their starts (before Start). */
+  function previewSnapshot(): WorldSnapshot | null {
+    const v = deps.formValues();
+    const extra = controller.queue.list;
+    const key = `${v ? [v.latDeg, v.lngDeg, v.headingDeg, v.speedKn, v.lengthM, v.breadthM].join(',') : '-'}|${extra.length}|${extra[0]?.name ?? ''}|${extra.at(-1)?.name ?? ''}`;
+    if (key === previewKey) return preview;
+    previewKey = key;
+    const ships: ShipSnapshot[] = [];
+    if (v) {
+      const own = shipFromForm(v, []);
+      ships.push(shipAtStart(0, own));
+    }
+    extra.forEach((s: ScenarioShip, i) => ships.push(shipAtStart(i + 1, s)));
+    preview = ships.length ? { tS: 0, stepCount: 0, ships } : null;
+    readShipColumns(preview, cols);
+    encounters.newRun(settings(), true);
+    previewPending = !checkPreview();
+    // On the map the own ship's start is the Start marker; the queued ships are drawn at theirs.
+    previewForMap = preview && { ...preview, ships: ships.filter((x) => x.index !== 0) };
+    return preview;
+  }
+
+  /** The queue's check before Start (off the main thread); false when a check is in flight. */
+  function checkPreview(): boolean {
+    return encounters.check((k) => fillKinematics(cols, (r) => cols.own[r] === 1, k), 0);
+  }
+
+  function fitTo(snap: WorldSnapshot | null): void {
+    if (!snap || shipCountOf(snap) === 0) return;
+    // The strip takes room from the map: show it before measuring the map for the fit.
+    deps.panels.showStrip(shipCountOf(snap) > 1);
+    readShipColumns(snap, cols);
+    const b = boundsOfPoints(cols.latDeg, cols.lngDeg, cols.count);
+    if (b) deps.map().fitBounds(withMinSpan(b, MIN_FIT_SPAN_M));
+  }
+
+  function scenarioLoaded(s: Scenario, fit = true): void {
+    selection = [];
+    events.length = 0;
+    alarms.clear();
+    previewKey = '';
+    if (fit)
+      fitTo({
+        tS: 0,
+        stepCount: 0,
+        ships: scenarioShips(s, encounters.land).map((x, i) => shipAtStart(i, x)),
+      });
+    restyle();
+  }
+
+  function refreshPanels(force = false): void {
+    const now = performance.now();
+    if (!force && now - lastTableMs < 1000 / TABLE_HZ) return;
+    // Not in a frame another heavy view job has taken (frame/frameSlot.ts): the next frame asks again.
+    if (!force && !frameSlot.take('table')) return;
+    lastTableMs = now;
+    const snap = lastSnapshot;
+    deps.panels.showStrip(shipCountOf(snap) > 1);
+    readShipColumns(snap, cols);
+    const own = ownIndices(snap)[0] ?? 0;
+    buildTrafficRows(cols, (r) => cols.own[r] === 1, encounters.nearest, rows);
+    table.setRows(rows);
+    const shown = [own, ...selection];
+    const values: SelectedShipValues[] = [];
+    for (const i of shown) {
+      const r = cols.rowOf(i);
+      const ship = shipOf(snap, i);
+      if (r < 0 || !ship) continue;
+      values.push({
+        ship,
+        role: rows.roles[r],
+        cpaNm: rows.cpaNm[r],
+        tcpaMin: rows.tcpaMin[r],
+      });
+    }
+    const idle = controller.state === 'idle';
+    selectedPanel.update(values, (i) => idle && i >= 1);
+    generate.setEnabled(true);
+  }
+
+  function onNewRun(): void {
+    events.length = 0;
+    alarms.clear();
+    encounters.newRun(settings());
+    previewPending = false;
+    lastCheckS = -Infinity;
+    shownEvent = null;
+    restyle();
+  }
+
+  function frame(): void {
+    try {
+      tick();
+    } catch (e) {
+      console.error(e);
+    }
+    requestAnimationFrame(frame);
+  }
+
+  function tick(): void {
+    const running = controller.currentSnapshot;
+    const mapChanged = styledMap !== deps.map();
+    let snap: WorldSnapshot | null;
+    if (running) snap = running;
+    else if (controller.state === 'idle') {
+      // The queue's list is a new array after every change (a loaded file, Add ship, Remove).
+      if (controller.queue.list !== lastQueue) {
+        const loaded = lastQueue !== null && controller.queue.list.length > 0;
+        lastQueue = controller.queue.list;
+        previewKey = '';
+        if (loaded) pendingFit = true;
+      }
+      const p = previewSnapshot();
+      if (previewPending && !encounters.busy) {
+        readShipColumns(preview, cols);
+        previewPending = !checkPreview();
+      }
+      if (p && (p !== lastSnapshot || mapChanged)) {
+        // A new preview is a new picture, not a move: no trail from the old start to the new.
+        deps.map().clear();
+        deps.map().update(previewForMap ?? p);
+      }
+      snap = p;
+      if (pendingFit && p) {
+        pendingFit = false;
+        selection = [];
+        fitTo(p);
+      }
+    } else snap = null;
+    const newRun =
+      running &&
+      (!lastSnapshot || running.stepCount < lastStep || lastSnapshot.tS > running.tS || lastStep < 0);
+    if (running === null && lastStep >= 0) lastStep = -1;
+    lastSnapshot = snap;
+    if (newRun) onNewRun();
+    if (mapChanged) restyle();
+    const world = controller.currentWorld;
+    if (running && world && running.stepCount !== lastStep) {
+      lastStep = running.stepCount;
+      // The monitor's cadence (every checkEveryS of simulated time, at most once a frame), not the
+      // table's. While the worker is still busy with the last check this one is skipped (counted),
+      // and the next frame tries again: checks never queue up.
+      const everyS = settings().checkEveryS ?? DEFAULT_ENCOUNTERS.checkEveryS;
+      if (world.tS - lastCheckS >= everyS - 1e-9) {
+        if (encounters.check((k) => k.readWorld(world), world.tS)) lastCheckS = world.tS;
+      }
+    }
+    refreshPanels();
+  }
+
+  /** A check's new events, back from the worker (its run: stale answers are dropped there). */
+  function onMonitorEvents(fresh: TrafficEvent[], notListed: number): void {
+    const world = controller.currentWorld;
+    if (!world) return;
+    onEvents(
+      toAlarmEvents(fresh, (i) => world.spec(i).name, nextEventId),
+      notListed,
+    );
+  }
+
+  function onEvents(fresh: AlarmEvent[], notListed = 0): void {
+    nextEventId += fresh.length;
+    for (const e of fresh) events.push(e);
+    if (events.length > MAX_KEPT_EVENTS) events.splice(0, events.length - MAX_KEPT_EVENTS);
+    alarms.add(fresh, notListed);
+    showEvents();
+    if (alarms.pauseOnAlarm() && controller.state === 'running') {
+      controller.togglePause();
+      const e = fresh[0];
+      deps.notify(
+        `Paused on ${e.kind === 'cpa_alarm' ? 'a CPA alarm' : `a ${e.kind}`}: ${e.other ? `${e.ship} and ${e.other}` : e.ship}. Press Resume to go on.`,
+      );
+    }
+  }
+
+  requestAnimationFrame(frame);
+
+  return {
+    scenarioLoaded,
+    fitToShips: () => fitTo(lastSnapshot),
+    selected: () => selection.slice(),
+    tableDomRows: () => table.domRowCount(),
+    startsOnLand: (ships, fileShips) => encounters.startsOnLand(ships, fileShips),
+    encounterStats: () => ({
+      checks: encounters.checks,
+      skipped: encounters.skipped,
+      lastCheckMs: encounters.lastCheckMs,
+      land: encounters.landState,
+      landEdges: encounters.landEdges,
+    }),
+  };
+}
+
+/** A queued ship at its start, in snapshot form (for the map, the table and the fit before Start). */
+function shipAtStart(index: number, s: ScenarioShip): ShipSnapshot {
+  const h = ((s.start.headingDeg % 360) + 360) % 360;
+  return {
+    index,
+    name: s.name,
+    modelType: s.model.type,
+    role: s.role ?? 'own',
+    tS: 0,
+    latDeg: s.start.latDeg,
+    lngDeg: s.start.lngDeg,
+    northM: 0,
+    eastM: 0,
+    headingDeg: h,
+    courseDeg: h,
+    rotDegPerS: 0,
+    rudderDeg: 0,
+    rudderCommandDeg: 0,
+    speedKn: s.speedKn,
+    driftDeg: 0,
+    distanceRunM: 0,
+    lengthM: s.lengthM,
+    breadthM: s.breadthM,
+  };
+}

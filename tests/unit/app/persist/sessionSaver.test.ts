@@ -1,0 +1,187 @@
+import { describe, expect, it } from 'vitest';
+import { restoredWorld, takeRunCheckpoint, type RunCheckpoint } from '../../../../src/app/persist/runRestore';
+import type { RunStore } from '../../../../src/app/persist/runStore';
+import { loadSession } from '../../../../src/app/persist/session';
+import { SessionSaver, type SessionRun } from '../../../../src/app/persist/sessionSaver';
+import { runToRestore } from '../../../../src/app/persist/runTail';
+import { buildWorld, recordedScenario, validateScenario } from '../../../../src/io/scenario';
+import { degToRad } from '../../../../src/units/units';
+import type { World } from '../../../../src/sim/world';
+import { memoryStorage } from '../../helpers';
+import { vlccFileShip } from '../../../scenarioFiles';
+
+const own = validateScenario({
+  version: 1,
+  name: 'saver',
+  dtS: 0.05,
+  ships: [vlccFileShip({ rudderCommands: [{ atS: 0, deg: 10 }] })],
+});
+
+/** An in-memory RunStore; `fail` makes its writes fail as a full IndexedDB does. */
+function memoryStore(fail = false) {
+  const puts: { key: string; stepCount: number; withScenario: boolean }[] = [];
+  const records = new Map<string, RunCheckpoint>();
+  const store: RunStore = {
+    put: (key, cp, _id, withScenario) => {
+      puts.push({ key, stepCount: cp.stepCount, withScenario });
+      if (fail) return Promise.reject(new Error('QuotaExceededError: the quota has been exceeded'));
+      records.set(key, cp);
+      return Promise.resolve();
+    },
+    get: (key) => Promise.resolve(records.get(key)!),
+    deleteAllBut: () => Promise.resolve(),
+  };
+  return { store, puts, records };
+}
+
+function runOf(world: World | null): SessionRun & { recordedCalls: number } {
+  const r = {
+    world,
+    recordedCalls: 0,
+    checkpoint: () => (world ? takeRunCheckpoint(world, own, false, 0) : null),
+    recorded: () => {
+      r.recordedCalls++;
+      return world ? { scenario: recordedScenario(own, world), stepCount: world.stepCount } : null;
+    },
+  };
+  return r;
+}
+
+const settle = () => new Promise((r) => setTimeout(r, 0));
+
+describe('SessionSaver', () => {
+  it('puts the checkpoint in the store and only a pointer in localStorage; the scenario once per run', async () => {
+    const storage = memoryStorage();
+    const m = memoryStore();
+    let now = 0;
+    const notices: string[] = [];
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.resolve(m.store),
+      key: 'page-1',
+      notify: (s) => notices.push(s),
+      now: () => now,
+    });
+    await settle();
+    const w = buildWorld(own);
+    w.steps(100);
+    const run = runOf(w);
+    saver.save({ latDeg: '22.2' }, 10, run);
+    w.steps(100);
+    now = 2500;
+    saver.save({ latDeg: '22.2' }, 10, run);
+    await settle();
+    expect(m.puts).toEqual([
+      { key: 'page-1', stepCount: 100, withScenario: true },
+      { key: 'page-1', stepCount: 200, withScenario: false },
+    ]);
+    const s = loadSession(storage)!;
+    expect(s.stored).toMatchObject({ key: 'page-1', stepCount: 200 });
+    // With the tail a reload replays after the oldest checkpoint the store may hold (runTail.ts):
+    // neither write had finished at that save, so the first one's.
+    expect(s.stored!.tail).toMatchObject({ fromStep: 100, stepCount: 200 });
+    expect(s.run).toBeUndefined();
+    expect(s.texts).toEqual({ latDeg: '22.2' });
+    expect(run.recordedCalls).toBe(0);
+    expect(saver.stats()).toMatchObject({ where: 'indexeddb', written: 2, fallbackWhy: null });
+    expect(notices).toEqual([]);
+    // Idle (Reset): no pointer any more.
+    now = 5000;
+    saver.save({}, 10, runOf(null));
+    expect(loadSession(storage)!.stored).toBeUndefined();
+  });
+
+  it('without IndexedDB: says so once, and keeps the run in localStorage as before', async () => {
+    const storage = memoryStorage();
+    const notices: string[] = [];
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.reject(new Error('IndexedDB is not available in this browser')),
+      key: 'page-1',
+      notify: (s) => notices.push(s),
+      now: () => 0,
+    });
+    await settle();
+    saver.save({}, 1, runOf(null));
+    expect(notices).toEqual([]); // no run, nothing to say yet
+    const w = buildWorld(own);
+    w.steps(100);
+    saver.save({}, 1, runOf(w));
+    saver.save({}, 1, runOf(w));
+    expect(notices).toEqual([
+      'Your run cannot be kept in IndexedDB (IndexedDB is not available in this browser): it is saved in localStorage instead.',
+    ]);
+    const s = loadSession(storage)!;
+    expect(s.run?.stepCount).toBe(100);
+    expect(s.run?.checkpoint?.stepCount).toBe(100);
+    expect(saver.stats().where).toBe('localStorage');
+  });
+
+  it('a write the store refuses (quota): says so once and saves the run in localStorage at once', async () => {
+    const storage = memoryStorage();
+    const m = memoryStore(true);
+    const notices: string[] = [];
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.resolve(m.store),
+      key: 'page-1',
+      notify: (s) => notices.push(s),
+      now: () => 0,
+    });
+    await settle();
+    const w = buildWorld(own);
+    w.steps(100);
+    saver.save({}, 1, runOf(w));
+    expect(loadSession(storage)!.stored).toMatchObject({ key: 'page-1', stepCount: 100 });
+    await settle();
+    expect(notices).toHaveLength(1);
+    expect(notices[0]).toMatch(
+      /cannot be kept in IndexedDB \(QuotaExceededError: the quota has been exceeded\)/,
+    );
+    const s = loadSession(storage)!;
+    expect(s.stored).toBeUndefined();
+    expect(s.run?.checkpoint?.stepCount).toBe(100);
+    saver.save({}, 1, runOf(w));
+    expect(notices).toHaveLength(1);
+    expect(m.puts).toHaveLength(1);
+  });
+
+  it('a command given after a save at the same step (same gap between frames) is not lost on reload', async () => {
+    // The page's save timer and the form's input event can both come between two frames: the
+    // checkpoint is taken at step n, then the command arrives, recorded at n·dtS but not in it.
+    const storage = memoryStorage();
+    const m = memoryStore();
+    let now = 0;
+    const saver = new SessionSaver({
+      storage,
+      store: Promise.resolve(m.store),
+      key: 'page-1',
+      notify: () => {},
+      now: () => now,
+    });
+    await settle();
+    const live = buildWorld(own);
+    const run = runOf(live);
+    live.steps(2208);
+    saver.save({}, 50, run);
+    await settle(); // the write of step 2208 has finished: the next tail starts there
+    live.setRudderCommand(0, degToRad(-10));
+    live.setEngineOrder(0, 'half_ahead');
+    live.steps(1417);
+    // The timer a little early: the last checkpoint is kept; the leaving write never finishes.
+    now = 1999;
+    saver.save({}, 50, run);
+    expect(m.puts.map((p) => p.stepCount)).toEqual([2208]);
+    const s = loadSession(storage)!;
+    expect(s.stored!.tail).toMatchObject({ fromStep: 2208, stepCount: 3625 });
+    const cp = await m.store.get('page-1');
+    const back = runToRestore(cp, s.stored!.tail);
+    expect(back.stepCount).toBe(3625);
+    const restored = restoredWorld(cp, back.scenario, back.stepCount);
+    while (restored.stepCount < back.stepCount) restored.step();
+    expect([...restored.state(0)]).toEqual([...live.state(0)]);
+    expect(restored.snapshot().ships[0].headingDeg).toBe(live.snapshot().ships[0].headingDeg);
+    expect(restored.engineOrder(0)).toBe('half_ahead');
+    expect(recordedScenario(own, restored)).toEqual(recordedScenario(own, live));
+  });
+});
