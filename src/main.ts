@@ -32,7 +32,7 @@ import { boundsOfPoints, withMinSpan } from './map/traffic/bounds';
 import { importAisTraffic, importGpxRoute } from './app/load/fileImports';
 import { mountToolbar } from './ui/toolbar';
 import { downloadBlob, downloadText } from './ui/download';
-import { chartCsv } from './io/export/chartCsv';
+import { chartCsv } from './charts/chartCsv';
 import { mountFleetList } from './ui/form/fleetList';
 import { mountTrialPanel } from './ui/trials/trialPanel';
 import { mountTrafficView } from './app/traffic/trafficView';

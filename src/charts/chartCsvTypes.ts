@@ -1,4 +1,4 @@
-/** What the charts hand their CSV export (io/export/chartCsv.ts): pure types, no DOM. */
+/** What the charts hand their CSV export (charts/chartCsv.ts): pure types, no DOM. */
 import type { SeriesStore } from './ringBuffer';
 
 export type ChartKind = 'heading' | 'rot';

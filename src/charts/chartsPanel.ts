@@ -80,7 +80,7 @@ export interface ChartsPanelOptions {
   /** Initial time span. Default "window". */
   readonly span?: TimeSpan;
   /**
-   * The chart export, given by the page: the CSV writer (io/export/chartCsv.ts) and
+   * The chart export, given by the page: the CSV writer (charts/chartCsv.ts) and
    * the file download (ui/download.ts). Without it the charts have no PNG/CSV buttons.
    */
   readonly exports?: {

@@ -1,14 +1,14 @@
 /**
  * Node side of the grounding checks: the bundled Natural Earth land at the finest level the offline
  * map has (world-atlas land-10m, from node_modules — no network), decoded and cut at the
- * antimeridian exactly as the page does (map/offline/landTopology.ts), then indexed
+ * antimeridian exactly as the page does (geo/coastline/landTopology.ts), then indexed
  * (sim/traffic/landIndex.ts). Built once per process (~1 s) and cached.
  */
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Topology } from 'topojson-specification';
 
-import { landPolygons } from '../map/offline/landTopology';
+import { landPolygons } from '../geo/coastline/landTopology';
 import { LandIndex } from '../sim/traffic/landIndex';
 
 let cached: LandIndex | null = null;

@@ -4,7 +4,7 @@
  * second); the GPX, GeoJSON and KML writers read the result.
  */
 import type { ShipSnapshot, WorldSnapshot } from '../../sim/ship';
-import { cogDegOf, sogKnOf } from '../nmea/overGround';
+import { cogDegOf, sogKnOf } from '../../sim/overGround';
 
 export interface TrackPoint {
   readonly tS: number;

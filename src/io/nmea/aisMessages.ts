@@ -7,7 +7,7 @@
 import type { ShipSnapshot } from '../../sim/ship';
 import { AisBitWriter } from './aisBits';
 import { frameSentence } from './checksum';
-import { cogDegOf, sogKnOf } from './overGround';
+import { cogDegOf, sogKnOf } from '../../sim/overGround';
 import { degPerSToDegPerMin } from '../../units/units';
 
 /** Navigational status 0: under way using engine. */

@@ -5,7 +5,7 @@
  */
 import type { ShipSnapshot } from '../../sim/ship';
 import { frameSentence } from './checksum';
-import { cogDegOf, sogKnOf } from './overGround';
+import { cogDegOf, sogKnOf } from '../../sim/overGround';
 import { nmeaDate, nmeaTime } from './utcTime';
 import { degPerSToDegPerMin, knToKmh } from '../../units/units';
 

@@ -13,7 +13,7 @@ import type { ShipSnapshot, WorldSnapshot } from '../../sim/ship';
 import { positionReportBits, staticReportBits, vdmSentences } from './aisMessages';
 import { simCallSign, simMmsi } from './mmsi';
 import { ownShipSentences } from './ownShip';
-import { sogKnOf } from './overGround';
+import { sogKnOf } from '../../sim/overGround';
 import { classAIntervalS, OWN_SHIP_INTERVAL_S, STATIC_INTERVAL_S } from './reportingIntervals';
 import { DEFAULT_START_UTC_MS, utcMsAt } from './utcTime';
 

@@ -10,7 +10,7 @@ import land50Url from 'world-atlas/land-50m.json?url';
 import land10Url from 'world-atlas/land-10m.json?url';
 
 import { tileLand, type PackedLand } from './landTiles';
-import { landPolygons, type LandResolution } from './landTopology';
+import { landPolygons, type LandResolution } from '../../geo/coastline/landTopology';
 
 const URLS: Record<LandResolution, string> = { '110m': land110Url, '50m': land50Url, '10m': land10Url };
 const cache = new Map<LandResolution, Promise<PackedLand>>();

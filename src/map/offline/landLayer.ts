@@ -17,7 +17,7 @@ import L from 'leaflet';
 
 import { loadLand, resolutionForZoom } from './landData';
 import { COAST, FILL, pieceIntersects, pieceKind, pieceLatLngs, type PackedLand } from './landTiles';
-import type { LandResolution } from './landTopology';
+import type { LandResolution } from '../../geo/coastline/landTopology';
 
 export const LAND_STYLE: L.PathOptions = {
   stroke: true,

@@ -13,7 +13,13 @@
  * Copies near the antimeridian (wrapCopies) are included, so cells run from −540° to +540°.
  * Units: degrees; x = longitude (continuous), y = latitude.
  */
-import { coastlineRuns, touchesCut, wrapCopies, type PlanarPolygon, type Ring } from './antimeridian';
+import {
+  coastlineRuns,
+  touchesCut,
+  wrapCopies,
+  type PlanarPolygon,
+  type Ring,
+} from '../../geo/coastline/antimeridian';
 
 export const FILL_AND_COAST = 0;
 export const FILL = 1;

@@ -4,7 +4,7 @@
  * typed arrays back as transferables (no copy, no structured-clone of 400 000 little arrays).
  * Message in: { url: string }. Message out: { land: PackedLand } or { error: string }.
  */
-import { landPolygons } from './landTopology';
+import { landPolygons } from '../../geo/coastline/landTopology';
 import { tileLand } from './landTiles';
 
 self.onmessage = async (ev: MessageEvent<{ url: string }>) => {

@@ -9,7 +9,7 @@
  */
 import type { WorldSnapshot } from '../../sim/ship';
 import type { WorldColumns } from '../../sim/worldColumns';
-import { cogDegOf, sogKnOf } from '../../io/nmea/overGround';
+import { cogDegOf, sogKnOf } from '../../sim/overGround';
 
 export class ShipColumns {
   /** Ships filled by the last read. */

@@ -1,7 +1,7 @@
 /**
  * Land as a spatial index for grounding checks (pure: no fetch, no DOM). It takes decoded land
  * polygons — rings of [lngDeg, latDeg] as GeoJSON has them, already cut at the antimeridian (what
- * map/offline/landTopology.ts `landPolygons` makes from world-atlas land-10m: the page can build
+ * geo/coastline/landTopology.ts `landPolygons` makes from world-atlas land-10m: the page can build
  * this in its land worker, Node from node_modules) — and answers, fast:
  *   - is this point on land?          (`containsPoint`)
  *   - does this hull outline meet land? (`polygonMeetsLand`: an edge crossing, the hull inside

@@ -7,7 +7,7 @@
  */
 import type { SelectedShipValues, SelectedShipsView } from '../../app/traffic/trafficPanels';
 import { formatHeading, formatSigned } from '../format';
-import { cogDegOf, sogKnOf } from '../../io/nmea/overGround';
+import { cogDegOf, sogKnOf } from '../../sim/overGround';
 import { degPerSToDegPerMin } from '../../units/units';
 
 interface Quantity {

@@ -10,7 +10,7 @@ import { Parser } from '@signalk/nmea0183-signalk';
 import AisDecoder from 'ais-stream-decoder';
 import { buildWorld, loadScenario } from '../../../../src/io/scenario';
 import { NmeaScheduler } from '../../../../src/io/nmea/scheduler';
-import { cogDegOf, sogKnOf } from '../../../../src/io/nmea/overGround';
+import { cogDegOf, sogKnOf } from '../../../../src/sim/overGround';
 import { simMmsi } from '../../../../src/io/nmea/mmsi';
 import { DEFAULT_START_UTC_MS } from '../../../../src/io/nmea/utcTime';
 import type { ShipSnapshot, WorldSnapshot } from '../../../../src/sim/ship';

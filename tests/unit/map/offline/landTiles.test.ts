@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Topology } from 'topojson-specification';
-import { coastlineRuns, ringArea, touchesCut, wrapCopies } from '../../../../src/map/offline/antimeridian';
-import { landPolygons } from '../../../../src/map/offline/landTopology';
+import { coastlineRuns, ringArea, touchesCut, wrapCopies } from '../../../../src/geo/coastline/antimeridian';
+import { landPolygons } from '../../../../src/geo/coastline/landTopology';
 import {
   COAST,
   FILL,

@@ -10,8 +10,8 @@ import fc from 'fast-check';
 import type { Topology } from 'topojson-specification';
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { landPolygons } from '../../../../src/map/offline/landTopology';
-import type { PlanarPolygon } from '../../../../src/map/offline/antimeridian';
+import { landPolygons } from '../../../../src/geo/coastline/landTopology';
+import type { PlanarPolygon } from '../../../../src/geo/coastline/antimeridian';
 import { LandIndex } from '../../../../src/sim/traffic/landIndex';
 import { hullMeetsLand } from '../../../../src/sim/traffic/grounding';
 import { EncounterMonitor } from '../../../../src/sim/traffic/encounters';

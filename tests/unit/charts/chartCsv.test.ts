@@ -1,9 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { chartCsv } from '../../../../src/io/export/chartCsv';
-import { csvTextCell } from '../../../../src/io/trackCsv';
-import { ShipSeries } from '../../../../src/charts/shipSeries';
-import { chartShip as ship } from '../../helpers';
+import { chartCsv } from '../../../src/charts/chartCsv';
+import { csvTextCell } from '../../../src/io/trackCsv';
+import { ShipSeries } from '../../../src/charts/shipSeries';
+import { chartShip as ship } from '../helpers';
 
 /** A parsed CSV (no quoted commas in these tests except where said). */
 const rows = (csv: string) =>

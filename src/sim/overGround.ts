@@ -1,4 +1,4 @@
-import type { ShipSnapshot } from '../../sim/ship';
+import type { ShipSnapshot } from './ship';
 
 /** Over ground (with the current) when the snapshot has it: what a GPS or AIS reports. */
 export const sogKnOf = (s: ShipSnapshot): number => s.sogKn ?? s.speedKn;

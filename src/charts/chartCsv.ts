@@ -12,9 +12,9 @@
  * Rows are in ship order, then time. Numbers are written with up to 6 decimals (t with 3); ship
  * names go through csvTextCell (quoted, and never read as a spreadsheet formula).
  */
-import type { ChartCsvOptions, ChartKind, CsvShip } from '../../charts/chartCsvTypes';
-import { COL_HEADING_DEG, COL_ROT_DEG_PER_S, COL_RUDDER_DEG } from '../../charts/shipSeries';
-import { csvTextCell } from '../trackCsv';
+import type { ChartCsvOptions, ChartKind, CsvShip } from './chartCsvTypes';
+import { COL_HEADING_DEG, COL_ROT_DEG_PER_S, COL_RUDDER_DEG } from './shipSeries';
+import { csvTextCell } from '../io/trackCsv';
 
 const num = (x: number, digits = 6): string => (Number.isFinite(x) ? String(Number(x.toFixed(digits))) : '');
 const wrap360 = (deg: number): number => ((deg % 360) + 360) % 360;

@@ -11,8 +11,8 @@ import {
   touchesCut,
   wrapCopies,
   type PlanarPolygon,
-} from '../../../../src/map/offline/antimeridian';
-import { landPolygons } from '../../../../src/map/offline/landTopology';
+} from '../../../../src/geo/coastline/antimeridian';
+import { landPolygons } from '../../../../src/geo/coastline/landTopology';
 
 /** A d3-wound (clockwise in lng/lat) rectangle ring from west to east (east may be < west across 180°). */
 function rect(west: number, south: number, east: number, north: number): number[][] {
