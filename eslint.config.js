@@ -23,7 +23,9 @@ export const ALLOWED_IMPORTS = {
   input: ['units', 'sim', 'app'],
   ui: ['units', 'geo', 'sim', 'io', 'app', 'input', 'style', 'frame'],
   cli: ['units', 'geo', 'sim', 'io'],
-  // main.ts, the composition root, wires everything.
+  // The page's user flows: each wires panels (ui/) to the app, as main.ts would.
+  page: ['units', 'geo', 'sim', 'io', 'map', 'charts', 'app', 'input', 'ui', 'style', 'frame'],
+  // main.ts, the composition root, wires everything (every folder but the CLI's).
   '': [
     'units',
     'style',
@@ -37,7 +39,7 @@ export const ALLOWED_IMPORTS = {
     'app',
     'input',
     'ui',
-    'cli',
+    'page',
   ],
 };
 /** Libraries only one folder may import (the map providers stay behind map/'s interface). */
@@ -66,6 +68,7 @@ const layersPlugin = {
         const from = underSrc(context.filename);
         if (from === null) return {};
         const fromTop = topFolder(from);
+        const fromName = fromTop ? `src/${fromTop}/` : 'src/main.ts';
         const allowed = ALLOWED_IMPORTS[fromTop];
         function check(node, spec) {
           if (typeof spec !== 'string') return;
@@ -82,12 +85,12 @@ const layersPlugin = {
           if (allowed === undefined)
             return context.report({
               node,
-              message: `src/${fromTop}/ has no row in ALLOWED_IMPORTS (eslint.config.js): give it its place.`,
+              message: `${fromName} has no row in ALLOWED_IMPORTS (eslint.config.js): give it its place.`,
             });
           if (toTop !== fromTop && !allowed.includes(toTop))
             context.report({
               node,
-              message: `src/${fromTop}/ may import only ${allowed.length ? allowed.join(', ') : 'nothing of src/'} (ALLOWED_IMPORTS in eslint.config.js), not ${toTop || 'the composition root'} ('${spec}').`,
+              message: `${fromName} may import only ${allowed.length ? allowed.join(', ') : 'nothing of src/'} (ALLOWED_IMPORTS in eslint.config.js), not ${toTop || 'the composition root'} ('${spec}').`,
             });
           for (const p of PRIVATE_SUBFOLDERS) {
             if ((to + '/').startsWith(p + '/') && fromTop !== 'map' && fromTop !== '')

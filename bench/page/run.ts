@@ -425,11 +425,10 @@ function encounterStats(
   page: Page,
 ): Promise<{ checks: number; skipped: number; lastCheckMs: number } | null> {
   return page.evaluate(() => {
-    const t = (
-      window as unknown as {
-        __mtsTraffic?: { encounterStats?(): { checks: number; skipped: number; lastCheckMs: number } };
-      }
-    ).__mtsTraffic;
+    type Stats = { encounterStats?(): { checks: number; skipped: number; lastCheckMs: number } };
+    // The debug handle's traffic view; an earlier build (--before) had it as window.__mtsTraffic.
+    const w = window as unknown as { __mts?: { traffic?: Stats }; __mtsTraffic?: Stats };
+    const t = w.__mts?.traffic ?? w.__mtsTraffic;
     return t?.encounterStats ? t.encounterStats() : null;
   });
 }

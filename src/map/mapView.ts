@@ -65,18 +65,28 @@ export interface MapView {
   onShipClick(handler: ((index: number) => void) | null): void;
   /** Events drawn on the map; `highlightId` drawn larger. Replaces the previous set. */
   setEventMarkers(list: readonly MapEventMarker[], highlightId?: number | null): void;
-  /** What the traffic canvas drew last (for tests and the bench). */
+  destroy(): void;
+}
+
+/**
+ * What a map drew, read back: for the end-to-end tests and the page benchmark through the debug
+ * handle (page/debugHandle.ts). Product code holds a MapView and so cannot call these.
+ */
+export interface MapInspection {
+  /** What the traffic canvas drew last. */
   trafficStats(): DrawStats;
-  /** Where ship `index` was drawn, in container CSS px (null if not drawn). For tests. */
+  /** Where ship `index` was drawn, in container CSS px (null if not drawn). */
   shipScreenPoint(index: number): { x: number; y: number } | null;
-  /** Number of trail vertices currently drawn for ship `index` (for tests and the bench). */
+  /** Number of trail vertices currently drawn for ship `index`. */
   trailVertexCount(index: number): number;
-  /** The trail of ship `index` as drawn (oldest first, continuous longitudes); empty if none. For tests. */
+  /** The trail of ship `index` as drawn (oldest first, continuous longitudes); empty if none. */
   trailPoints(index: number): LatLngDeg[];
   /**
    * The wind and current arrows drawn at the steered ship (map/environmentArrows.ts; drawn from
-   * the snapshot in update()), as their paths: for tests. Null where none is drawn.
+   * the snapshot in update()), as their paths. Null where none is drawn.
    */
   environmentArrows?(): Readonly<Record<ArrowKind, readonly LatLngDeg[] | null>>;
-  destroy(): void;
 }
+
+/** A map as its provider makes it: the view the page drives, and what the debug handle reads. */
+export type InspectableMapView = MapView & MapInspection;

@@ -1,7 +1,7 @@
 /** A map that draws nothing: stands in while the real provider loads, so the page never waits on it. */
-import type { MapView } from './mapView';
+import type { InspectableMapView } from './mapView';
 
-export const nullMapView: MapView = {
+export const nullMapView: InspectableMapView = {
   provider: 'offline',
   onClick() {},
   setStartMarker() {},

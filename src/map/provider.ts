@@ -14,7 +14,7 @@
  * notice. A corrected key takes effect only after a reload (the loader keeps its first key).
  */
 import type { LatLngDeg } from '../geo/geodesy';
-import type { MapView } from './mapView';
+import type { InspectableMapView, MapView } from './mapView';
 
 export interface MapSettingsInput {
   readonly apiKey?: string;
@@ -35,7 +35,7 @@ export interface MapSettingsInput {
 }
 
 export interface MapViewResult {
-  readonly view: MapView;
+  readonly view: InspectableMapView;
   /** Why the map shown is not the one asked for (or what else the user should know), if anything. */
   readonly notice?: string;
   /** The notice's remedy is a page reload (the page offers a Reload button; a reload keeps the run). */
@@ -55,7 +55,7 @@ export const KEY_CHANGED_NOTICE =
   'Google Maps is still using the key it was first loaded with; reload the page to use the new key (your inputs and run are kept).';
 
 /** The view last created in each container (so a late auth failure of an old view is ignored). */
-const current = new WeakMap<HTMLElement, MapView>();
+const current = new WeakMap<HTMLElement, InspectableMapView>();
 /** Unregisters the auth-failure listener of the Google view in a container (when it is replaced). */
 const stopAuthListener = new WeakMap<HTMLElement, () => void>();
 

@@ -258,7 +258,7 @@ test('the encounter worker dying loses nothing: pending land checks answer, a no
   // checks go on (main-thread fallback) while the run goes
   await page.getByRole('button', { name: 'Start' }).click();
   await expect
-    .poll(() => page.evaluate(() => window.__mtsTraffic?.encounterStats().checks ?? 0))
+    .poll(() => page.evaluate(() => window.__mts?.traffic.encounterStats().checks ?? 0))
     .toBeGreaterThan(2);
   // a later load is not held up by the dead worker
   await page.getByRole('button', { name: 'Pause' }).click();

@@ -74,7 +74,7 @@ test('markup in scenario, ship and file names and in quoted input shows as typed
   // both of them — the coastline's answer on the file (it may come after Start) keeps them.
   await page.getByRole('button', { name: 'Start', exact: true }).click();
   await expect
-    .poll(() => page.evaluate(() => window.__mtsTraffic?.encounterStats().land), { timeout: 60_000 })
+    .poll(() => page.evaluate(() => window.__mts?.traffic.encounterStats().land), { timeout: 60_000 })
     .toBe('ready');
   await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 5);
   expect(await page.evaluate(() => window.__mts.snapshot()?.ships.map((s) => s.name))).toEqual([

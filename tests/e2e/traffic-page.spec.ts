@@ -142,7 +142,7 @@ test('200 ships: the map fits, the Traffic table sorts and selects, an alarm pau
     return { index: ok.s.index, name: ok.s.name, x: ok.p.x, y: ok.p.y };
   });
   await page.locator('#map').click({ position: { x: target.x, y: target.y }, modifiers: ['Control'] });
-  await expect.poll(() => page.evaluate(() => window.__mtsTraffic!.selected())).toContain(target.index);
+  await expect.poll(() => page.evaluate(() => window.__mts.traffic.selected())).toContain(target.index);
   await expect(selectedPanel.getByRole('columnheader', { name: target.name })).toBeVisible();
   await page.screenshot({ path: `${SCREENS}/traffic-200-selected-alarm.png` });
 
@@ -230,7 +230,7 @@ test('Google Maps (stand-in): traffic on one OverlayView canvas, fitted across t
   expect(view.polygons).toBeLessThanOrEqual(2); // only the own ship has a polygon outline
   const p = await mapCall<{ x: number; y: number }>(page, 'shipScreenPoint', 5);
   await page.locator('#map').click({ position: { x: p.x, y: p.y } });
-  await expect.poll(() => page.evaluate(() => window.__mtsTraffic!.selected())).toEqual([5]);
+  await expect.poll(() => page.evaluate(() => window.__mts.traffic.selected())).toEqual([5]);
   await page.locator('#map').screenshot({ path: `${SCREENS}/traffic-google-stand-in.png` });
 });
 

@@ -29,13 +29,6 @@ export interface NmeaPageLink {
   apply(text: string): void;
 }
 
-declare global {
-  interface Window {
-    /** The NMEA link's state and counters, read-only, for the end-to-end tests. */
-    __mtsNmea?: NmeaLink;
-  }
-}
-
 export function mountNmeaPageLink(o: NmeaPageLinkOptions): NmeaPageLink {
   const light = o.light;
   let hadProblem = false;
@@ -64,6 +57,5 @@ export function mountNmeaPageLink(o: NmeaPageLinkOptions): NmeaPageLink {
     requestAnimationFrame(frame);
   };
   requestAnimationFrame(frame);
-  window.__mtsNmea = link;
   return { link, initialUrl, apply };
 }

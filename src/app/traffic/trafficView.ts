@@ -70,13 +70,6 @@ export interface TrafficView {
   encounterStats(): { checks: number; skipped: number; lastCheckMs: number; land: string; landEdges: number };
 }
 
-declare global {
-  interface Window {
-    /** Read-only handle for the end-to-end tests. */
-    __mtsTraffic?: TrafficView;
-  }
-}
-
 export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   const { controller } = deps;
   const { table, alarms, selected: selectedPanel, generate } = deps.panels;

@@ -24,7 +24,7 @@
 import type { LatLngDeg } from '../../geo/geodesy';
 import type { WorldSnapshot } from '../../sim/ship';
 import { metresPerPixel } from '../hull';
-import type { MapAnnotation, MapEventMarker, MapShipStyle, MapView } from '../mapView';
+import type { MapAnnotation, MapEventMarker, MapInspection, MapShipStyle, MapView } from '../mapView';
 import type { GeoBounds } from '../traffic/bounds';
 import type { DrawStats } from '../traffic/trafficPainter';
 import { TrafficScene } from '../traffic/trafficScene';
@@ -60,7 +60,7 @@ export function toMapType(s: string | undefined): GoogleMapType {
   return GOOGLE_MAP_TYPES.includes(s as GoogleMapType) ? (s as GoogleMapType) : 'satellite';
 }
 
-export class GoogleMapView implements MapView {
+export class GoogleMapView implements MapView, MapInspection {
   readonly provider = 'google' as const;
   readonly geodesy;
   private readonly map: google.maps.Map;

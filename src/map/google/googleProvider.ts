@@ -1,5 +1,5 @@
 /** Entry point of the Google provider, loaded on demand by provider.ts (one chunk with the loader). */
-import type { MapView } from '../mapView';
+import type { InspectableMapView } from '../mapView';
 import { GoogleMapView, type GoogleMapOptions } from './googleMapView';
 import type { GoogleLibraries } from './googleLoader';
 
@@ -9,6 +9,6 @@ export function createGoogleMapView(
   container: HTMLElement,
   libs: GoogleLibraries,
   opts: GoogleMapOptions,
-): MapView {
+): InspectableMapView {
   return new GoogleMapView(container, libs, opts);
 }

@@ -22,7 +22,7 @@ import './offlineMap.css';
 import type { LatLngDeg } from '../../geo/geodesy';
 import { wrapLngDeg } from '../../geo/spherical';
 import type { WorldSnapshot } from '../../sim/ship';
-import type { MapAnnotation, MapEventMarker, MapShipStyle, MapView } from '../mapView';
+import type { MapAnnotation, MapEventMarker, MapInspection, MapShipStyle, MapView } from '../mapView';
 import { unwrappedLngs, type GeoBounds } from '../traffic/bounds';
 import type { DrawStats } from '../traffic/trafficPainter';
 import { TrafficScene } from '../traffic/trafficScene';
@@ -50,7 +50,7 @@ export interface OfflineMapOptions {
 export const DEFAULT_CENTER: LatLngDeg = { lat: 21.5, lng: 90.5 };
 export const DEFAULT_ZOOM = 5;
 
-export class OfflineMapView implements MapView {
+export class OfflineMapView implements MapView, MapInspection {
   readonly provider = 'offline' as const;
   readonly geodesy = undefined;
   private readonly map: L.Map;
@@ -301,6 +301,6 @@ export class OfflineMapView implements MapView {
   }
 }
 
-export function createOfflineMapView(container: HTMLElement, opts: OfflineMapOptions = {}): MapView {
+export function createOfflineMapView(container: HTMLElement, opts: OfflineMapOptions = {}): OfflineMapView {
   return new OfflineMapView(container, opts);
 }

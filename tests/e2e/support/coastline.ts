@@ -19,4 +19,4 @@ export async function holdCoastline(page: Page): Promise<() => void> {
 }
 
 /** The land index's state ('loading', 'ready', 'failed'), as the encounter monitor reports it. */
-export const landState = (page: Page) => page.evaluate(() => window.__mtsTraffic?.encounterStats().land);
+export const landState = (page: Page) => page.evaluate(() => window.__mts?.traffic.encounterStats().land);

@@ -1,0 +1,43 @@
+/**
+ * The own ship's autopilot on the page: heading hold, a route drawn on the map (its waypoints
+ * shown as WP1, WP2, … and kept on show across Start and Reset), off.
+ */
+import type { Controller } from '../app/run/controller';
+import { pilotRouteDeg } from '../app/persist/runRestore';
+import type { MapAnnotation, MapView } from '../map/mapView';
+import { mountAutopilotPanel, type AutopilotPanel } from '../ui/autopilotPanel';
+
+export interface PageAutopilot {
+  readonly panel: AutopilotPanel;
+  /** The drawn route's labels (a start or reset clears the map's annotations: put them back). */
+  routeAnnotations(): readonly MapAnnotation[];
+  /** The page's own autopilot came back on a route: show that route on the map and in the panel again. */
+  showRestoredRoute(): void;
+}
+
+export function mountPageAutopilot(
+  container: HTMLElement,
+  controller: Controller,
+  map: () => MapView,
+): PageAutopilot {
+  let annotations: MapAnnotation[] = [];
+  const panel = mountAutopilotPanel(container, {
+    headingHold: () => controller.setAutopilot({ mode: 'heading' }),
+    followRoute: (waypoints) => controller.setAutopilot({ mode: 'route', waypoints }),
+    off: () => controller.setAutopilot(null),
+    routeChanged: (waypoints) => {
+      annotations = waypoints.map((p, i) => ({ latDeg: p.lat, lngDeg: p.lng, label: `WP${i + 1}` }));
+      map().setAnnotations(annotations);
+    },
+  });
+  window.setInterval(() => panel.update(controller.state !== 'idle', controller.autopilotStatus()), 250);
+  return {
+    panel,
+    routeAnnotations: () => annotations,
+    showRestoredRoute: () => {
+      const w = controller.currentWorld;
+      const route = w && controller.autopilotStatus()?.mode === 'route' ? pilotRouteDeg(w, 0) : null;
+      if (route) panel.setRoute(route);
+    },
+  };
+}
