@@ -4,8 +4,8 @@
  * MMG. Per step, averaged over whole pilot periods (10 steps of 0.05 s: one pilot update per ship).
  * Call `benchAutopilot()` from bench/run.ts.
  */
-import { World } from '../src/sim/world';
-import { NomotoModel } from '../src/sim/nomoto';
+import { World } from '../src/sim/world/world';
+import { NomotoModel } from '../src/sim/models/nomoto';
 import { createMmgModel } from '../src/sim/presets/index';
 import type { ShipModel, ShipSpec } from '../src/sim/ship';
 import { degToRad, knToMps } from '../src/units/units';

@@ -8,7 +8,7 @@
  */
 import { ReplayIndex } from '../src/app/replay/replayIndex';
 import { recordedAtCheckpoint, restoredWorld, takeRunCheckpoint } from '../src/app/persist/runRestore';
-import { packCheckpoint, packedByteLength } from '../src/sim/packedCheckpoint';
+import { packCheckpoint, packedByteLength } from '../src/sim/packed/index';
 import { buildWorld, validateScenario, type Scenario } from '../src/io/scenario';
 import {
   captureCheckpoint,

@@ -3,7 +3,7 @@
  * a 10× finer step (and the error at a few coarser steps), and ship-steps per second.
  * Call `benchMmg()` from bench/run.ts.
  */
-import { World } from '../src/sim/world';
+import { World } from '../src/sim/world/world';
 import { createMmgModel } from '../src/sim/presets/index';
 import { IDX_EAST, IDX_NORTH, type ShipSpec } from '../src/sim/ship';
 import { degToRad, knToMps } from '../src/units/units';

@@ -3,10 +3,10 @@
  * and World.step against the plain structure-of-arrays reference loop (bench/nomotoReference.ts)
  * doing the same maths on the same ships in the same process (issue 10.4: ratio ≥ 1.0).
  */
-import { World } from '../src/sim/world';
-import { NomotoModel } from '../src/sim/nomoto';
+import { World } from '../src/sim/world/world';
+import { NomotoModel } from '../src/sim/models/nomoto';
 import type { ShipSpec } from '../src/sim/ship';
-import { clampCommand } from '../src/sim/rudder';
+import { clampCommand } from '../src/sim/models/rudder';
 import { degToRad, knToMps } from '../src/units/units';
 import { bestCpuSecondsPerCall, type BenchRow } from './harness';
 import { NomotoSoaReference } from './nomotoReference';

@@ -15,7 +15,7 @@
  * with exit code 2.
  */
 import { toShipSpec, toWorldEnvironment, validateScenario, type Scenario } from '../io/scenario';
-import { identifyKT } from '../sim/identify';
+import { identifyKT } from '../sim/models/identify';
 import { runStoppingTrial, runTurningTrial, runZigzagTrial, type MutableTrack } from '../sim/trials/index';
 import { mpsToKn } from '../units/units';
 import { UsageError, numberFlag, parseArgs } from './args';

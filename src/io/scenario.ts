@@ -3,16 +3,16 @@
  * `ships[0].speedKn: must be > 0 (got 0)`), convert to the sim's SI ship specs, build a World,
  * and write a scenario back (with the rudder commands a run actually received, for replay).
  */
-import { World, type WorldEnvironment, type WorldOptions } from '../sim/world';
-import { NomotoModel } from '../sim/nomoto';
-import { RecordedTrackModel } from '../sim/recordedTrack';
+import { World, type WorldEnvironment, type WorldOptions } from '../sim/world/world';
+import { NomotoModel } from '../sim/models/nomoto';
+import { RecordedTrackModel } from '../sim/models/recordedTrack';
 import { createMmgModel } from '../sim/presets/index';
 import type { ShipModel, ShipSpec } from '../sim/ship';
 import { ParameterError } from '../sim/validation';
 import { degToRad, knToMps, mpsToKn, radToDeg } from '../units/units';
-import { PointCurrent, UniformCurrent, type CurrentField } from '../sim/current';
-import { WindField } from '../sim/wind';
-import type { EngineOrder } from '../sim/engine';
+import { PointCurrent, UniformCurrent, type CurrentField } from '../sim/environment/current';
+import { WindField } from '../sim/environment/wind';
+import type { EngineOrder } from '../sim/models/engine';
 import { attachAutopilot, type AutopilotConfig } from '../sim/autopilot/index';
 import type { LandIndex } from '../sim/traffic/landIndex';
 import { environmentSchema, scenarioSchema, type Scenario, type ScenarioShip } from './scenarioSchema';
@@ -170,7 +170,7 @@ export function createShipModel(ship: ScenarioShip, path = 'ship'): ShipModel {
         );
       }
       case 'mmg':
-        // --- MMG branch (owned by the MMG model work; see src/sim/mmg.ts) ---
+        // --- MMG branch (owned by the MMG model work; see src/sim/models/mmg.ts) ---
         // A preset's length/breadth must match the scenario's (its coefficients belong to its hull);
         // ParameterError fields are relative to the ship (lengthM) or its model (preset, params.x).
         try {

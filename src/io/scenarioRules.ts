@@ -4,7 +4,7 @@
  * Nomoto time constant against the step (a step far above T makes RK4 blow up to NaN).
  * Each problem is `path: reason` with the file's own field names.
  */
-import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/engine';
+import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/models/engine';
 import { knToMps } from '../units/units';
 import { MAX_BREADTH_TO_LENGTH } from './scenarioLimits';
 import type { Scenario } from './scenarioSchema';

@@ -5,11 +5,11 @@
  */
 import './zodSetup';
 import { z } from 'zod';
-import { ENGINE_ORDERS, engineOrderError } from '../sim/engine';
+import { ENGINE_ORDERS, engineOrderError } from '../sim/models/engine';
 import { MMG_PRESET_NAMES } from '../sim/presets/index';
 import * as L from './scenarioLimits';
-import { DEFAULT_DT_S } from '../sim/world';
-import { DEFAULT_MAX_RUDDER_DEG } from '../sim/rudder';
+import { DEFAULT_DT_S } from '../sim/world/world';
+import { DEFAULT_MAX_RUDDER_DEG } from '../sim/models/rudder';
 import { RUDDER_LIMIT_CAP_DEG } from './scenarioLimits';
 import { encountersSchema, trafficSchema } from './trafficSchema';
 
@@ -81,7 +81,7 @@ export const mmgModelSchema = z
         error: `must be a built-in MMG preset: ${MMG_PRESET_NAMES.map((n) => `"${n}"`).join(', ')}`,
       })
       .optional(),
-    /** A full MMG parameter set (names and units in src/sim/mmg.ts). */
+    /** A full MMG parameter set (names and units in src/sim/models/mmg.ts). */
     params: z.record(z.string(), finite()).optional(),
   })
   .strict()
@@ -89,7 +89,7 @@ export const mmgModelSchema = z
     message: 'give exactly one of "preset" or "params"',
   });
 
-// --- Recorded ships (sim/recordedTrack.ts, io/import/aisScenario.ts): a ship that
+// --- Recorded ships (sim/models/recordedTrack.ts, io/import/aisScenario.ts): a ship that
 // replays a recorded track (e.g. AIS reports) instead of answering a rudder. ---
 export const trackPointSchema = z
   .object({

@@ -3,7 +3,7 @@
  * from t = 0 to the end inclusive. Column names are a contract; keep them exactly.
  */
 import type { ShipSnapshot } from '../sim/ship';
-import type { World } from '../sim/world';
+import type { World } from '../sim/world/world';
 import type { LandIndex } from '../sim/traffic/landIndex';
 import { buildWorld, type Scenario } from './scenario';
 

@@ -10,7 +10,7 @@
  * the latest one (the controller publishes after the frame's steps), not one kept from before.
  */
 import type { ShipSnapshot, WorldSnapshot } from './ship';
-import type { World } from './world';
+import type { World } from './world/world';
 import type { WorldColumns } from './worldColumns';
 
 export class ColumnarSnapshot implements WorldSnapshot {

@@ -17,7 +17,7 @@
  * Model-specific entries (e.g. MMG's u, v, propeller state) follow from index 4.
  */
 import type { WorldColumns } from './worldColumns';
-import type { EngineCommand, EngineOrder } from './engine';
+import type { EngineCommand, EngineOrder } from './models/engine';
 
 export const IDX_NORTH = 0;
 export const IDX_EAST = 1;
@@ -76,7 +76,7 @@ export interface ShipSpec {
   readonly rudder: { readonly rateRadPerS: number; readonly maxRad: number };
   /** Rudder-command schedule, sorted by time: from `atS` on, the command is `rad`. */
   readonly rudderCommands?: readonly RudderCommand[];
-  /** Engine-order schedule (sim/engine.ts): from `atS` on, the telegraph stands at `order`. */
+  /** Engine-order schedule (sim/models/engine.ts): from `atS` on, the telegraph stands at `order`. */
   readonly engineCommands?: readonly EngineCommand[];
 }
 

@@ -30,7 +30,7 @@ import {
   type Waypoint,
 } from './autopilot/index';
 import { SHIP_COLUMN_NAMES } from './shipColumns';
-import type { StepPilot, World, WorldState } from './world';
+import type { StepPilot, World, WorldState } from './world/world';
 
 export const CHECKPOINT_VERSION = 1;
 

@@ -7,7 +7,7 @@
  * Over ground = through the water plus the current; wind and current are those at the
  * steered ship ("—" in a run without an environment). Sternway shows as a negative speed through water.
  */
-import { DEFAULT_MAX_RUDDER_DEG } from '../sim/rudder';
+import { DEFAULT_MAX_RUDDER_DEG } from '../sim/models/rudder';
 import type { ShipSnapshot } from '../sim/ship';
 import { degPerSToDegPerMin, metresToNm } from '../units/units';
 import { formatHeading, formatSigned, toDegMin } from './format';

@@ -1,6 +1,6 @@
 import { afterEach, beforeEach } from 'vitest';
 import { ScenarioError, validateScenario } from '../../src/io/scenario';
-import { NomotoModel } from '../../src/sim/nomoto';
+import { NomotoModel } from '../../src/sim/models/nomoto';
 import type { ShipSnapshot, ShipSpec } from '../../src/sim/ship';
 import { degToRad, knToMps } from '../../src/units/units';
 

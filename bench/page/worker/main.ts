@@ -13,7 +13,7 @@ import { OfflineMapView } from '../../../src/map/offline/offlineMapView';
 import { SimLoop } from '../../../src/app/run/loop';
 import { ColumnarSnapshot } from '../../../src/sim/columnarSnapshot';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
-import type { World } from '../../../src/sim/world';
+import type { World } from '../../../src/sim/world/world';
 import { WorldWorkerClient } from './worldWorkerClient';
 import { columnsOver, snapshotBytes } from './worldWorkerProtocol';
 import { BENCH_CENTER } from '../scenario';

@@ -16,7 +16,7 @@
  * (World.columns only reads the state: the steps and their bits are the same either way).
  */
 import { SimLoop } from '../../../src/app/run/loop';
-import type { World } from '../../../src/sim/world';
+import type { World } from '../../../src/sim/world/world';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
 import {
   SNAPSHOT_BUFFERS,

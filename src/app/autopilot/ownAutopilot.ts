@@ -9,7 +9,7 @@ import type { LatLngDeg } from '../../geo/geodesy';
 import { HeadingPilot, RoutePilot, attachAutopilot, type PilotStatus } from '../../sim/autopilot/index';
 import { IDX_PSI } from '../../sim/ship';
 import { degToRad, radToDeg, wrapDeg360 } from '../../units/units';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 
 export type OwnAutopilotRequest =
   | { readonly mode: 'heading'; readonly headingDeg?: number }

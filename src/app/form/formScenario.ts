@@ -6,7 +6,7 @@
  * its scenario entry (`"role": "own", "ghostOf": 0`); its name (GHOST_PREFIX) is only a label.
  */
 import type { ScenarioShip } from '../../io/scenario';
-import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/rudder';
+import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/models/rudder';
 import { KVLCC2 } from '../../sim/presets/kvlcc2';
 import { MMG_PRESETS } from '../../sim/presets/index';
 import type { FieldValues, ModelChoice } from './formValues';

@@ -4,7 +4,7 @@
  * offers and which run Undo brought back, and how a load is undone. main.ts only wires it.
  */
 import type { Controller, LoadedState } from '../run/controller';
-import { DEFAULT_DT_S } from '../../sim/world';
+import { DEFAULT_DT_S } from '../../sim/world/world';
 import { clearSavedRun } from '../persist/session';
 import { uncheckedLoad, type KeptRun, type UncheckedLoad } from './lateLandCheck';
 import { checkRestoredRun, lateLandAnswer, type LateLandDeps } from './lateLandAnswer';

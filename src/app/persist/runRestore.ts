@@ -17,23 +17,23 @@ import {
 import { scenarioShips } from '../../io/trafficScenario';
 import type { LatLngDeg } from '../../geo/geodesy';
 import { RoutePilot } from '../../sim/autopilot/index';
-import { isEngineOrder } from '../../sim/engine';
+import { isEngineOrder } from '../../sim/models/engine';
 import { degToRad, radToDeg } from '../../units/units';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import { restoreCheckpoint } from '../../sim/worldCheckpoint';
 import {
   decodePackedCheckpoint,
   packCheckpoint,
   unpackCheckpoint,
   type PackedCheckpoint,
-} from '../../sim/packedCheckpoint';
+} from '../../sim/packed/index';
 
 export interface RunCheckpoint {
   /** The scenario the run was built from (not its recorded form: the histories are in `data`). */
   readonly scenario: Scenario;
   readonly stepCount: number;
   /**
-   * The world's state with the command histories, packed into typed arrays (sim/packedCheckpoint.ts):
+   * The world's state with the command histories, packed into typed arrays (sim/packed/index.ts):
    * cheap to take, handed to IndexedDB as it is (session.ts), encoded as JSON only for localStorage.
    */
   readonly data: PackedCheckpoint;

@@ -10,8 +10,8 @@
  * recorded scenario). The commands are in the recorded scenario's form (recordedScenario).
  */
 import { recordedRudderCommand, recordedTimeS, type Scenario } from '../../io/scenario';
-import { isEngineOrder, type EngineOrder } from '../../sim/engine';
-import type { World } from '../../sim/world';
+import { isEngineOrder, type EngineOrder } from '../../sim/models/engine';
+import type { World } from '../../sim/world/world';
 import { recordedAtCheckpoint, type RunCheckpoint } from './runRestore';
 
 export interface RunTail {

@@ -8,7 +8,7 @@
  * (deterministic, so exact too, but slower the longer the run).
  */
 import { validateScenario, type Scenario } from '../../io/scenario';
-import { encodePackedCheckpoint, packedByteLength } from '../../sim/packedCheckpoint';
+import { encodePackedCheckpoint, packedByteLength } from '../../sim/packed/index';
 import { parseRunCheckpoint, type RunCheckpoint } from './runRestore';
 import { parseRunTail, type RunTail } from './runTail';
 

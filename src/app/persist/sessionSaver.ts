@@ -8,7 +8,7 @@
  * run's checkpoint does not fit there (a reload then re-simulates the run from t = 0).
  */
 import type { Scenario } from '../../io/scenario';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import { SessionCheckpoints, type RunCheckpoint } from './runRestore';
 import type { RunStore } from './runStore';
 import { saveSession, type StoredRunPointer } from './session';

@@ -15,7 +15,7 @@
  */
 import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R } from '../../sim/ship';
 import { emptyTrack, type MutableTrack } from '../../sim/trials/index';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import { Bytes, BytesReader } from './byteChunks';
 
 /** The sample's values, in the order of MutableTrack's columns. */

@@ -8,7 +8,7 @@
  * reads as they grow, as before. A fit reads a copy (`ownTrackCopy`).
  */
 import { appendSample, type MutableTrack } from '../../sim/trials/index';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import { OwnSampleStore } from './ownSamples';
 import { TrackRecorder } from './trackRecorder';
 

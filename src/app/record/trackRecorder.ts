@@ -19,7 +19,7 @@
  * itself keeps the CLI's format exactly (no comment lines), rows ordered by time, then ship.
  */
 import { csvTextCell, TRACK_CSV_GROUND_COLUMNS, TRACK_CSV_HEADER, trackCsvRow } from '../../io/trackCsv';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import { createWorldColumns, type WorldColumns } from '../../sim/worldColumns';
 import { BASE_CELLS, GROUND_CELLS, intText, TRACK_CELLS, TrackRowStore } from './trackRowStore';
 

@@ -8,7 +8,7 @@
  */
 import type { Geodesy } from '../../geo/geodesy';
 import type { Scenario } from '../../io/scenario';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import type { Controller } from '../run/controller';
 import { ReplayIndex } from './replayIndex';
 

@@ -14,7 +14,7 @@
  * jump still starts from the nearest kept one at or before it — exact, only longer.
  */
 import { buildWorld, type BuildOptions, type Scenario } from '../../io/scenario';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import { captureCheckpoint, restoreCheckpoint, type WorldCheckpoint } from '../../sim/worldCheckpoint';
 
 /** Simulated time between a replay's checkpoints at first, s (a jump simulates at most this much). */

@@ -5,8 +5,8 @@
  * snapshot to the map, charts and readouts, which only read it.
  */
 import type { CommandSource, HelmView, SimCommands } from './commands';
-import { DEFAULT_DT_S } from '../../sim/world';
-import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/rudder';
+import { DEFAULT_DT_S } from '../../sim/world/world';
+import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/models/rudder';
 import type { FieldValues } from '../form/formValues';
 import { commandTargets, ghostShipFor, shipFromForm } from '../form/formScenario';
 import { scheduleFor } from '../form/loadedScenario';
@@ -37,7 +37,7 @@ import {
   type Scenario,
   type ScenarioShip,
 } from '../../io/scenario';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import type { LandIndex } from '../../sim/traffic/landIndex';
 import type { WorldSnapshot } from '../../sim/ship';
 import { ColumnarSnapshot } from '../../sim/columnarSnapshot';

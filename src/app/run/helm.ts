@@ -12,11 +12,11 @@
  * the inputs and the form read `heldBy` and say so — and a manual command that still arrives is
  * dropped.
  */
-import { clampCommand } from '../../sim/rudder';
+import { clampCommand } from '../../sim/models/rudder';
 import { degToRad, radToDeg } from '../../units/units';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 import { maySteer, type CommandSource, type HelmView } from './commands';
-import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/rudder';
+import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/models/rudder';
 
 /** The form's rudder command at first visit: the seed paper's 35° starboard turn, °. */
 export const DEFAULT_RUDDER_COMMAND_DEG = 35;

@@ -5,7 +5,7 @@
  * never sees a clock.
  */
 import { FixedStepAccumulator } from './accumulator';
-import type { World } from '../../sim/world';
+import type { World } from '../../sim/world/world';
 
 export const TIME_SCALES = [1, 2, 5, 10, 50, 100] as const;
 

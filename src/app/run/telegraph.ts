@@ -18,8 +18,8 @@ import {
   supportsAstern,
   type EngineCommand,
   type EngineOrder,
-} from '../../sim/engine';
-import type { World } from '../../sim/world';
+} from '../../sim/models/engine';
+import type { World } from '../../sim/world/world';
 import { revPerSToRpm } from '../../units/units';
 
 /** Who gave an engine order. */

@@ -6,7 +6,7 @@
  * track, the latter dead-reckoned with the recorded speed along the fitted heading (a K-T model
  * has no drift).
  */
-import { identifyKT, type KtFit } from '../../sim/identify';
+import { identifyKT, type KtFit } from '../../sim/models/identify';
 import type { Track } from '../../sim/trials/index';
 import { radToDeg } from '../../units/units';
 

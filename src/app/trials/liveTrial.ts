@@ -21,8 +21,8 @@ import {
   type ZigzagMetrics,
 } from '../../sim/trials/index';
 import { IDX_PSI, type ShipSpec } from '../../sim/ship';
-import type { World } from '../../sim/world';
-import type { EngineOrder } from '../../sim/engine';
+import type { World } from '../../sim/world/world';
+import type { EngineOrder } from '../../sim/models/engine';
 import { radToDeg } from '../../units/units';
 
 /** What the Trials panel asks for (degrees at this boundary). */

@@ -5,8 +5,8 @@
  */
 import type { ScenarioShip } from '../../io/scenario';
 import type { MutableTrack } from '../../sim/trials/index';
-import type { World } from '../../sim/world';
-import type { EngineOrder } from '../../sim/engine';
+import type { World } from '../../sim/world/world';
+import type { EngineOrder } from '../../sim/models/engine';
 import type { Helm } from '../run/helm';
 import { LiveTrial, planFor, type LiveTrialResult, type TrialRequest } from './liveTrial';
 

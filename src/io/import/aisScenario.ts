@@ -1,5 +1,5 @@
 /**
- * AIS tracks (aisCsv.ts) as scenario ships: each vessel a "recorded" ship (sim/recordedTrack.ts)
+ * AIS tracks (aisCsv.ts) as scenario ships: each vessel a "recorded" ship (sim/models/recordedTrack.ts)
  * with role "traffic", its track the reported fixes (heading as reported, else the course over
  * ground, else the leg's course), its size from the file's Length/Width where given (else a
  * DEFAULT_LENGTH_M × DEFAULT_BREADTH_M coaster, said in the notes). The scenario's rules still

@@ -4,7 +4,7 @@
  * becomes an AutopilotConfig (SI) at the IO boundary and a pilot here, attached to the world with
  * World.setAutopilot — from then on it steers through the world's ordinary command path.
  */
-import type { World } from '../world';
+import type { World } from '../world/world';
 import { HeadingPilot, RoutePilot, headingPilotFor, routePilotFor } from './pilot';
 import type { RouteOptions, Waypoint } from './routeGuidance';
 

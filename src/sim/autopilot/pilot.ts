@@ -10,7 +10,7 @@
  * no command stream; a command from another source is overridden at the next update).
  */
 import { IDX_PSI, IDX_R } from '../ship';
-import type { StepPilot, World } from '../world';
+import type { StepPilot, World } from '../world/world';
 import { HeadingController, headingGains } from './headingController';
 import { RouteGuidance, type RouteOptions, type Waypoint } from './routeGuidance';
 import { steeringProfile, type SteeringProfile } from './steeringProfile';

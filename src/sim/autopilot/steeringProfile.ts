@@ -5,7 +5,7 @@
  *  - K [1/s], T [s]: Nomoto's first-order indices (T·ṙ + r = K·δ) for the controller gains.
  *    Nomoto ship: its own K = K′U/L, T = T′L/U, exactly. Any other model (MMG): identified from
  *    the model itself — a 10°/10° zig-zag (10° rudder, or half the rudder limit if smaller)
- *    simulated at the approach speed, fitted with sim/identify.ts (least squares on heading and
+ *    simulated at the approach speed, fitted with sim/models/identify.ts (least squares on heading and
  *    rate of turn). The zig-zag exercises the rudder range an autopilot uses on a course.
  *  - The design turn: rudder δd = half the rudder limit, held from a straight course. Its steady
  *    rate of turn rd, speed and radius Rd = U/rd (closed form for Nomoto: rd = Kδd; simulated for
@@ -15,12 +15,12 @@
  * Pure and deterministic; profiles are cached per model parameters and rudder (many identical
  * generated ships cost one identification).
  */
-import { identifyKT } from '../identify';
-import { MmgModel } from '../mmg';
-import { NomotoModel } from '../nomoto';
+import { identifyKT } from '../models/identify';
+import { MmgModel } from '../models/mmg';
+import { NomotoModel } from '../models/nomoto';
 import { IDX_NORTH, IDX_PSI, IDX_R, type ShipModel, type ShipSpec } from '../ship';
 import { ZigzagHelmsman } from '../trials/helmsman';
-import { World } from '../world';
+import { World } from '../world/world';
 import { degToRad, radToDeg } from '../../units/units';
 
 export interface SteeringProfile {

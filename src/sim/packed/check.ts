@@ -2,7 +2,7 @@
  * Checking data that may come from storage is a packed checkpoint of this build: every array's kind
  * and length, the offsets, the engine orders and the pilots' shape indices.
  */
-import { ENGINE_ORDERS } from '../engine';
+import { ENGINE_ORDERS } from '../models/engine';
 import { SHIP_COLUMN_NAMES } from '../shipColumns';
 import { CheckpointError, type PlainRecord } from '../worldCheckpoint';
 import { PACKED_CHECKPOINT_VERSION, type PackedCheckpoint } from './layout';

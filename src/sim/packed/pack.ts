@@ -1,7 +1,7 @@
 /** Packing a world's state now into a PackedCheckpoint (the layout is in layout.ts). */
-import { ENGINE_ORDERS, type EngineOrder } from '../engine';
+import { ENGINE_ORDERS, type EngineOrder } from '../models/engine';
 import { SHIP_COLUMN_NAMES } from '../shipColumns';
-import type { World } from '../world';
+import type { World } from '../world/world';
 import { CheckpointError } from '../worldCheckpoint';
 import { PACKED_CHECKPOINT_VERSION, type PackedCheckpoint, type PackedHistory } from './layout';
 import { packPilots } from './pilotPack';

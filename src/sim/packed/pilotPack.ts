@@ -4,7 +4,7 @@
  * list (booleans as 0/1), the structure — keys, kinds, strings — to a token list shared by every
  * pilot of the same shape. pilotUnpack.ts reads them back.
  */
-import type { World } from '../world';
+import type { World } from '../world/world';
 import { CheckpointError, pilotConfig } from '../worldCheckpoint';
 import type { PackedPilots, ShapeToken } from './layout';
 

@@ -1,8 +1,8 @@
 /** A packed checkpoint back to the WorldCheckpoint it holds (for the one restoreCheckpoint). */
-import { ENGINE_ORDERS, type EngineCommand, type EngineOrder } from '../engine';
+import { ENGINE_ORDERS, type EngineCommand, type EngineOrder } from '../models/engine';
 import type { RudderCommand } from '../ship';
 import { SHIP_COLUMN_NAMES, type ShipColumnName } from '../shipColumns';
-import type { WorldState } from '../world';
+import type { WorldState } from '../world/world';
 import { CHECKPOINT_VERSION, type PilotCheckpoint, type WorldCheckpoint } from '../worldCheckpoint';
 import { checkPacked } from './check';
 import { unpackPilot } from './pilotUnpack';

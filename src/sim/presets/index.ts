@@ -2,10 +2,10 @@
  * Built-in MMG parameter sets by name, and the one entry point the scenario loader calls to build
  * an MMG ship: `createMmgModel({ preset | params, speedMps, lengthM, breadthM })`.
  */
-import { MMG_PARAM_KEYS, MmgModel, type MmgParams } from '../mmg';
+import { MMG_PARAM_KEYS, MmgModel, type MmgParams } from '../models/mmg';
 import { ParameterError, requirePositive } from '../validation';
 import { KVLCC2, KVLCC2_WINDAGE } from './kvlcc2';
-import { IsherwoodWind, type Windage } from '../wind';
+import { IsherwoodWind, type Windage } from '../environment/wind';
 
 export { KVLCC2, KVLCC2_WINDAGE } from './kvlcc2';
 

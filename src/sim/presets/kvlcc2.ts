@@ -19,7 +19,7 @@
  * w_P0 for full-scale Reynolds number), so the solved full-scale revolutions differ from a real
  * ship's; the manoeuvring prediction is the one the standard method gives with model coefficients.
  */
-import type { MmgParams } from '../mmg';
+import type { MmgParams } from '../models/mmg';
 
 export const KVLCC2: MmgParams = {
   lengthM: 320.0, // [YY15-T1] L_pp

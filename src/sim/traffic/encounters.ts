@@ -47,7 +47,7 @@
  * The pairs within R come from a 3-D spatial hash grid of cell R (pairGrid.ts), not all N² pairs.
  */
 import { EARTH_RADIUS_M } from '../../geo/spherical';
-import type { World } from '../world';
+import type { World } from '../world/world';
 import { requirePositive, ParameterError } from '../validation';
 import { radToDeg } from '../../units/units';
 import { classifyEncounter, type EncounterClass } from './colregs';

@@ -24,7 +24,7 @@ import { hullMeetsLand } from './grounding';
 import type { LandIndex } from './landIndex';
 import { Prng } from './prng';
 import { degToRad, knToMps, radToDeg } from '../../units/units';
-import { DEFAULT_MAX_RUDDER_DEG } from '../rudder';
+import { DEFAULT_MAX_RUDDER_DEG } from '../models/rudder';
 
 export interface Range {
   readonly min: number;

@@ -8,7 +8,7 @@
  * the current at the ship (World.velocityOverGroundMps).
  */
 import { IDX_PSI } from '../ship';
-import type { World } from '../world';
+import type { World } from '../world/world';
 
 export class ShipKinematics {
   count = 0;

@@ -3,14 +3,14 @@
  * steered by an automatic helmsman, recorded every step into a Track, then measured. Pure: the
  * CLI prints the result, the page can draw the track and the metrics.
  */
-import { DEFAULT_DT_S, World, type WorldEnvironment } from '../world';
+import { DEFAULT_DT_S, World, type WorldEnvironment } from '../world/world';
 import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipSpec } from '../ship';
 import { TurningHelmsman, ZigzagHelmsman, type Helmsman } from './helmsman';
 import { emptyTrack, headwayMps, type MutableTrack, type Track } from './track';
 import { turningMetrics, type TurningMetrics } from './turning';
 import { zigzagMetrics, type ZigzagMetrics } from './zigzag';
 import { stoppingMetrics, type StoppingMetrics } from './stopping';
-import { ASTERN_REFUSED, supportsAstern, type EngineOrder } from '../engine';
+import { ASTERN_REFUSED, supportsAstern, type EngineOrder } from '../models/engine';
 import { degToRad, radToDeg } from '../../units/units';
 
 export interface TrialRunOptions {

@@ -5,7 +5,7 @@
  * `order` and shows the view it is given (app/run/telegraph.ts): the order goes through the one
  * engine path, and W/S on the keyboard or a throttle axis move the same telegraph.
  */
-import { ASTERN_REFUSED, isAsternOrder, type EngineOrder } from '../../sim/engine';
+import { ASTERN_REFUSED, isAsternOrder, type EngineOrder } from '../../sim/models/engine';
 import { ENGINE_ORDER_LABELS, TELEGRAPH_NOTCHES, type TelegraphView } from '../../app/run/telegraph';
 import { button } from './controlsDom';
 import './telegraph.css';

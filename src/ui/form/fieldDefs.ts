@@ -6,7 +6,7 @@
  * cross-field rules are applied by running the file loader's own validation (ui/form/formCheck.ts).
  * Pure: no DOM, so the validation is unit-tested in Node.
  */
-import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/rudder';
+import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/models/rudder';
 import { DEFAULT_RUDDER_COMMAND_DEG } from '../../app/run/helm';
 import type { FieldId } from '../../app/form/formValues';
 import * as L from '../../io/scenarioLimits';

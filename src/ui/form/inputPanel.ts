@@ -11,7 +11,7 @@
 import { ghostNote, presetDimensions } from '../../app/form/formScenario';
 import { MMG_PRESET_NAMES } from '../../sim/presets/index';
 import { NOMOTO_PRESETS } from '../../sim/presets/nomotoPresets';
-import { DEFAULT_DT_S } from '../../sim/world';
+import { DEFAULT_DT_S } from '../../sim/world/world';
 import {
   FIELD_DEFS,
   validateField,

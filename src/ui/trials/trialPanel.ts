@@ -12,7 +12,7 @@
 import { readNumber } from '../form/fieldDefs';
 import { shipOf } from '../../sim/snapshotAccess';
 import type { Controller, TrialEvent } from '../../app/run/controller';
-import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/rudder';
+import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/models/rudder';
 import { describeTrial, type LiveTrialResult, type TrialRequest } from '../../app/trials/liveTrial';
 import { fitRecord, type KtFitOutcome } from '../../app/trials/ktFit';
 import { mpsToKn, radToDeg } from '../../units/units';

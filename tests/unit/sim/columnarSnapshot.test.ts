@@ -1,6 +1,6 @@
 import { describe, expect, it, vi } from 'vitest';
-import { World } from '../../../src/sim/world';
-import { UniformCurrent } from '../../../src/sim/current';
+import { World } from '../../../src/sim/world/world';
+import { UniformCurrent } from '../../../src/sim/environment/current';
 import { ColumnarSnapshot } from '../../../src/sim/columnarSnapshot';
 import { isOwnShip, ownShipIndices, shipCountOf, shipOf } from '../../../src/sim/snapshotAccess';
 import { degToRad, knToMps } from '../../../src/units/units';

@@ -2,9 +2,9 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { ScenarioError, buildWorld, validateScenario, type Scenario } from '../../../src/io/scenario';
 import { attachAutopilot } from '../../../src/sim/autopilot/index';
-import { ENGINE_ORDERS, ENGINE_ORDER_FRACTION, type EngineOrder } from '../../../src/sim/engine';
+import { ENGINE_ORDERS, ENGINE_ORDER_FRACTION, type EngineOrder } from '../../../src/sim/models/engine';
 import { SHIP_COLUMN_NAMES, ShipColumns } from '../../../src/sim/shipColumns';
-import type { World } from '../../../src/sim/world';
+import type { World } from '../../../src/sim/world/world';
 import {
   CheckpointError,
   captureCheckpoint,
@@ -18,7 +18,7 @@ import {
   encodePackedCheckpoint,
   packCheckpoint,
   unpackCheckpoint,
-} from '../../../src/sim/packedCheckpoint';
+} from '../../../src/sim/packed/index';
 
 type ArbValue<A> = A extends fc.Arbitrary<infer T> ? T : never;
 

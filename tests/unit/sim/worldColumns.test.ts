@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../src/sim/world';
+import { World } from '../../../src/sim/world/world';
 import { createWorldColumns, WORLD_COLUMN_NAMES } from '../../../src/sim/worldColumns';
 import { createMmgModel } from '../../../src/sim/presets/index';
 import { degToRad, knToMps } from '../../../src/units/units';

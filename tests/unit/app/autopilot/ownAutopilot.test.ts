@@ -1,6 +1,6 @@
 /** The page's own-ship autopilot (src/app/autopilot/ownAutopilot.ts): engage on the present heading, a route, release, status. */
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import {
   engageOwnAutopilot,
   ownAutopilotStatus,

@@ -12,8 +12,8 @@ import {
 import { loadSession, saveSession } from '../../../../src/app/persist/session';
 import { buildWorld, recordedScenario, validateScenario, type Scenario } from '../../../../src/io/scenario';
 import { degToRad } from '../../../../src/units/units';
-import type { World } from '../../../../src/sim/world';
-import type { PackedCheckpoint } from '../../../../src/sim/packedCheckpoint';
+import type { World } from '../../../../src/sim/world/world';
+import type { PackedCheckpoint } from '../../../../src/sim/packed/index';
 import { captureCheckpoint, encodeCheckpoint } from '../../../../src/sim/worldCheckpoint';
 import { memoryStorage } from '../../helpers';
 import { vlccFileShip } from '../../../scenarioFiles';

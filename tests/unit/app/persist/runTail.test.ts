@@ -3,7 +3,7 @@ import { restoredWorld, takeRunCheckpoint } from '../../../../src/app/persist/ru
 import { parseRunTail, runTail, runToRestore } from '../../../../src/app/persist/runTail';
 import { buildWorld, validateScenario } from '../../../../src/io/scenario';
 import { degToRad } from '../../../../src/units/units';
-import type { World } from '../../../../src/sim/world';
+import type { World } from '../../../../src/sim/world/world';
 
 /** Two ships; the file schedules a command after the checkpoint (t = 250 s). */
 const file = validateScenario({

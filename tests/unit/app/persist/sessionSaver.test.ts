@@ -6,7 +6,7 @@ import { SessionSaver, type SessionRun } from '../../../../src/app/persist/sessi
 import { runToRestore } from '../../../../src/app/persist/runTail';
 import { buildWorld, recordedScenario, validateScenario } from '../../../../src/io/scenario';
 import { degToRad } from '../../../../src/units/units';
-import type { World } from '../../../../src/sim/world';
+import type { World } from '../../../../src/sim/world/world';
 import { memoryStorage } from '../../helpers';
 import { vlccFileShip } from '../../../scenarioFiles';
 

@@ -8,7 +8,7 @@ import {
   ReplayIndex,
 } from '../../../../src/app/replay/replayIndex';
 import { buildWorld, validateScenario } from '../../../../src/io/scenario';
-import type { World } from '../../../../src/sim/world';
+import type { World } from '../../../../src/sim/world/world';
 import { captureCheckpoint, encodeCheckpoint } from '../../../../src/sim/worldCheckpoint';
 import { KVLCC2_SHIP, NOMOTO_SHIP, WIND_AND_CURRENT } from '../record/recordingScenario';
 

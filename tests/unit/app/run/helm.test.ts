@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Helm } from '../../../../src/app/run/helm';
 import { degToRad, radToDeg } from '../../../../src/units/units';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { vlccSpec } from '../../helpers';
 
 /** Own ship (35°), its ghost with a 20° rudder, and a traffic ship. */

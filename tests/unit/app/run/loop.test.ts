@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { SimLoop, StallGate } from '../../../../src/app/run/loop';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { manualAnimationFrames, vlccSpec } from '../../helpers';
 
 // Drive the loop's requestAnimationFrame by hand: each call of `frame(ms)` is one browser frame.

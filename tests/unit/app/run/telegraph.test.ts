@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Telegraph, TELEGRAPH_NOTCHES, orderForThrottle } from '../../../../src/app/run/telegraph';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { createMmgModel } from '../../../../src/sim/presets/index';
 import { knToMps } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';

@@ -27,8 +27,8 @@ import { FIELD_DEFS } from '../../../../src/ui/form/fieldDefs';
 import { imoSummary, resultRows, turningRows, zigzagRows } from '../../../../src/ui/trials/trialResults';
 import { trialAnnotations } from '../../../../src/app/trials/trialMap';
 import { sphericalGeodesy } from '../../../../src/geo/spherical';
-import { World } from '../../../../src/sim/world';
-import { IDX_U } from '../../../../src/sim/mmg';
+import { World } from '../../../../src/sim/world/world';
+import { IDX_U } from '../../../../src/sim/models/mmg';
 
 const defaults = Object.fromEntries(FIELD_DEFS.map((d) => [d.id, d.defaultValue])) as unknown as FieldValues;
 const mmgForm: FieldValues = { ...defaults, model: { type: 'mmg', preset: 'KVLCC2' } };

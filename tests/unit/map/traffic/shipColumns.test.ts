@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../../src/sim/world';
-import { UniformCurrent } from '../../../../src/sim/current';
+import { World } from '../../../../src/sim/world/world';
+import { UniformCurrent } from '../../../../src/sim/environment/current';
 import { ColumnarSnapshot } from '../../../../src/sim/columnarSnapshot';
 import { ShipColumns, readShipColumns } from '../../../../src/map/traffic/shipColumns';
 import { degToRad, knToMps } from '../../../../src/units/units';

@@ -8,8 +8,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { World } from '../../../../src/sim/world';
-import { UniformCurrent } from '../../../../src/sim/current';
+import { World } from '../../../../src/sim/world/world';
+import { UniformCurrent } from '../../../../src/sim/environment/current';
 import { routePilotFor, type RouteOptions, type Waypoint } from '../../../../src/sim/autopilot/index';
 import { courseOverGround, headingForCourse } from '../../../../src/sim/autopilot/currentCompensation';
 import type { ShipSpec } from '../../../../src/sim/ship';

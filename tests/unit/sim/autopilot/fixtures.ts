@@ -1,9 +1,9 @@
 /** Ships, routes and runners shared by the autopilot tests (not a test file itself). */
-import { NomotoModel } from '../../../../src/sim/nomoto';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
 import { createMmgModel } from '../../../../src/sim/presets/index';
 import { IDX_PSI, type ShipModel, type ShipSpec } from '../../../../src/sim/ship';
 import { degToRad, knToMps } from '../../../../src/units/units';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { offsetRad } from '../../../../src/geo/spherical';
 import type { Waypoint } from '../../../../src/sim/autopilot/index';
 

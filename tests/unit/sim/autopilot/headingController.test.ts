@@ -5,7 +5,7 @@
  * failure; the gains from K and T.
  */
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { headingGains, headingPilotFor, steeringProfile } from '../../../../src/sim/autopilot/index';
 import type { ShipSpec } from '../../../../src/sim/ship';
 import { RAD, SHIPS, runHeadings } from './fixtures';

@@ -6,8 +6,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { World } from '../../../../src/sim/world';
-import { NomotoModel } from '../../../../src/sim/nomoto';
+import { World } from '../../../../src/sim/world/world';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
 import {
   COMMAND_QUANTUM_RAD,
   PILOT_PERIOD_S,

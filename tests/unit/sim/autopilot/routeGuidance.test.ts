@@ -6,7 +6,7 @@
  * Cross-track is measured here with n-vectors, independently of the guidance's own formulas.
  */
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import {
   RouteGuidance,
   headingGains,

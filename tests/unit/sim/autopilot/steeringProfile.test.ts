@@ -5,7 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { identifiedProfile, steeringProfile } from '../../../../src/sim/autopilot/steeringProfile';
-import { NomotoModel } from '../../../../src/sim/nomoto';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
 import { SHIPS } from './fixtures';
 
 describe('steering profile', () => {

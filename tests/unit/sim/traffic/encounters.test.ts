@@ -6,12 +6,12 @@
 import { describe, expect, it } from 'vitest';
 
 import { EARTH_RADIUS_M } from '../../../../src/geo/spherical';
-import { NomotoModel } from '../../../../src/sim/nomoto';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
 import type { ShipSpec } from '../../../../src/sim/ship';
 import { EncounterMonitor, CLEAR_FACTOR } from '../../../../src/sim/traffic/encounters';
 import { ShipKinematics } from '../../../../src/sim/traffic/kinematics';
 import { degToRad, knToMps } from '../../../../src/units/units';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 
 const LAT0 = degToRad(6);
 const LNG0 = degToRad(109);

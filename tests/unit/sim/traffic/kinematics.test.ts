@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../../src/sim/world';
-import { UniformCurrent } from '../../../../src/sim/current';
+import { World } from '../../../../src/sim/world/world';
+import { UniformCurrent } from '../../../../src/sim/environment/current';
 import { EncounterMonitor } from '../../../../src/sim/traffic/encounters';
 import { ShipKinematics } from '../../../../src/sim/traffic/kinematics';
 import { relativeNE } from '../../../../src/sim/traffic/cpa';

@@ -15,9 +15,9 @@ import type { PlanarPolygon } from '../../../../src/map/offline/antimeridian';
 import { LandIndex } from '../../../../src/sim/traffic/landIndex';
 import { hullMeetsLand } from '../../../../src/sim/traffic/grounding';
 import { EncounterMonitor } from '../../../../src/sim/traffic/encounters';
-import { NomotoModel } from '../../../../src/sim/nomoto';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
 import { degToRad, knToMps } from '../../../../src/units/units';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { distanceRad } from '../../../../src/geo/spherical';
 
 const R = Math.PI / 180;

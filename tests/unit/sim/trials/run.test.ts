@@ -3,12 +3,12 @@
  * makes through the water — for a Nomoto ship after an engine order, not its approach speed.
  */
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { appendSample, emptyTrack, headwayMps } from '../../../../src/sim/trials/index';
-import { DEFAULT_SPEED_T_PRIME } from '../../../../src/sim/engine';
+import { DEFAULT_SPEED_T_PRIME } from '../../../../src/sim/models/engine';
 import { knToMps } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';
-import { IDX_U } from '../../../../src/sim/mmg';
+import { IDX_U } from '../../../../src/sim/models/mmg';
 import { buildWorld, validateScenario } from '../../../../src/io/scenario';
 import { shipFromForm } from '../../../../src/app/form/formScenario';
 import { FIELD_DEFS } from '../../../../src/ui/form/fieldDefs';

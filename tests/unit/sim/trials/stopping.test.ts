@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { Rk4 } from '../../../../src/sim/rk4';
-import { ASTERN_THRUST_RATIO, IDX_U, MmgModel } from '../../../../src/sim/mmg';
+import { Rk4 } from '../../../../src/sim/models/rk4';
+import { ASTERN_THRUST_RATIO, IDX_U, MmgModel } from '../../../../src/sim/models/mmg';
 import { KVLCC2 } from '../../../../src/sim/presets/index';
 import { createMmgModel } from '../../../../src/sim/presets/index';
 import { runStoppingTrial, stoppingMetrics, stoppingTrialPlan } from '../../../../src/sim/trials/index';
-import { World } from '../../../../src/sim/world';
-import { UniformCurrent } from '../../../../src/sim/current';
+import { World } from '../../../../src/sim/world/world';
+import { UniformCurrent } from '../../../../src/sim/environment/current';
 import type { ShipSpec } from '../../../../src/sim/ship';
 import { degToRad, knToMps } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';

@@ -13,7 +13,7 @@ import {
   zigzagMetrics,
   type MutableTrack,
 } from '../../../../src/sim/trials/index';
-import { NomotoModel, nomotoIndices } from '../../../../src/sim/nomoto';
+import { NomotoModel, nomotoIndices } from '../../../../src/sim/models/nomoto';
 import type { ShipSpec } from '../../../../src/sim/ship';
 import { degToRad, knToMps } from '../../../../src/units/units';
 

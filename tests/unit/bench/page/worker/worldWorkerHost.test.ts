@@ -13,7 +13,7 @@ import {
 } from '../../../../../bench/page/worker/worldWorkerProtocol';
 import { buildWorld, loadScenario } from '../../../../../src/io/scenario';
 import { degToRad } from '../../../../../src/units/units';
-import type { World } from '../../../../../src/sim/world';
+import type { World } from '../../../../../src/sim/world/world';
 import { benchScenario } from '../../../../../bench/page/scenario';
 
 // Every requestAnimationFrame of this test runs on `frame(ms)`: the host's loop AND the page's, on the

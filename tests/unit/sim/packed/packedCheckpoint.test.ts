@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildWorld, validateScenario, type Scenario } from '../../../src/io/scenario';
+import { buildWorld, validateScenario, type Scenario } from '../../../../src/io/scenario';
 import {
   decodePackedCheckpoint,
   encodePackedCheckpoint,
@@ -7,10 +7,10 @@ import {
   packedByteLength,
   unpackCheckpoint,
   type PackedCheckpoint,
-} from '../../../src/sim/packedCheckpoint';
-import { captureCheckpoint, encodeCheckpoint, restoreCheckpoint } from '../../../src/sim/worldCheckpoint';
-import type { World } from '../../../src/sim/world';
-import { trafficFleetFile } from '../../scenarioFiles';
+} from '../../../../src/sim/packed/index';
+import { captureCheckpoint, encodeCheckpoint, restoreCheckpoint } from '../../../../src/sim/worldCheckpoint';
+import type { World } from '../../../../src/sim/world/world';
+import { trafficFleetFile } from '../../../scenarioFiles';
 
 /** An own ship (a rudder and an engine command) and `count` generated traffic ships, each on a route pilot. */
 const traffic = (count: number): Scenario =>

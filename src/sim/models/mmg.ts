@@ -40,9 +40,9 @@
  *
  * Full Ahead propeller revolutions are solved in closed form (K_T is quadratic in J) so that the
  * surge equation balances at u = U, v = r = δ = 0: (1 − t_P)ρn²D⁴K_T(J) = ½ρLdU²R′_0. The world
- * may change the revolutions between steps (engine orders, sim/engine.ts; `setPropRevs`).
+ * may change the revolutions between steps (engine orders, sim/models/engine.ts; `setPropRevs`).
  *
- * Astern (engine orders full/half/slow/dead slow astern, sim/engine.ts): the MMG standard method's
+ * Astern (engine orders full/half/slow/dead slow astern, sim/models/engine.ts): the MMG standard method's
  * propeller model is fitted for the first quadrant only (n > 0, J ≥ 0), and no four-quadrant
  * open-water data of the KVLCC2 propeller (nor of any propeller, as tables) was available to this
  * project. So astern is a stated simplification, not a measured model:
@@ -63,9 +63,9 @@
  *     method is for headway, so sternway on the page is a coarse picture only.
  * With n ≥ 0 and u ≥ 0 none of this is evaluated: results ahead are bit for bit unchanged.
  *
- * Environment (sim/world.ts sets it per step with `setAmbient`): u and v_m are velocities through
+ * Environment (sim/world/world.ts sets it per step with `setAmbient`): u and v_m are velocities through
  * the water, so a current changes no hydrodynamic force — the world adds it to the motion over
- * the ground. Wind (when the model has a windage, sim/wind.ts): Isherwood's loads from the
+ * the ground. Wind (when the model has a windage, sim/environment/wind.ts): Isherwood's loads from the
  * apparent wind (true wind minus the ship's velocity over ground, in body axes) less the loads of
  * still air on the moving ship, which R′_0 and the calm-water revolutions already account for —
  * so zero wind adds exactly nothing and a wind's effect starts from zero.
@@ -73,9 +73,9 @@
  * (forces by ½ρLdU², moments by ½ρL²dU², masses by ½ρL²d, inertia by ½ρL⁴d).
  */
 import { type MmgParams, validateMmgParams } from './mmgParams';
-import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipModel } from './ship';
-import { ParameterError, requirePositive } from './validation';
-import type { IsherwoodWind } from './wind';
+import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipModel } from '../ship';
+import { ParameterError, requirePositive } from '../validation';
+import type { IsherwoodWind } from '../environment/wind';
 
 export { MMG_PARAM_KEYS, type MmgParams, validateMmgParams } from './mmgParams';
 

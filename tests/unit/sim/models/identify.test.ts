@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { identifyKT, simulateKt } from '../../../src/sim/identify';
-import { NomotoModel } from '../../../src/sim/nomoto';
-import { runZigzagTrial } from '../../../src/sim/trials/index';
-import { createMmgModel } from '../../../src/sim/presets/index';
-import type { ShipSpec } from '../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../src/units/units';
+import { identifyKT, simulateKt } from '../../../../src/sim/models/identify';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
+import { runZigzagTrial } from '../../../../src/sim/trials/index';
+import { createMmgModel } from '../../../../src/sim/presets/index';
+import type { ShipSpec } from '../../../../src/sim/ship';
+import { degToRad, knToMps } from '../../../../src/units/units';
 
 const U = knToMps(15.5);
 const L = 320;
@@ -116,7 +116,7 @@ describe('K′/T′ identification', () => {
 
 describe('identification warnings', () => {
   it('holds δ0 at 0 and says why when the rudder is on one side only', async () => {
-    const { identifyKT, simulateKt } = await import('../../../src/sim/identify');
+    const { identifyKT, simulateKt } = await import('../../../../src/sim/models/identify');
     const n = 2001;
     const t = Float64Array.from({ length: n }, (_, i) => i * 0.5);
     const d = Float64Array.from(t, (ti) => Math.min(ti * 0.0307, 0.6109)); // 1.76 °/s ramp to 35°

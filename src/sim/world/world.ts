@@ -12,16 +12,16 @@
  * Storage is columnar (sim/shipColumns.ts): positions, rudder angle and command, limits, distance
  * run are typed-array columns indexed by ship; each ship's state vector is its own Float64Array
  * (what `state(i)` returns, live). Nomoto ships are stepped by a batch kernel
- * (sim/nomotoKernel.ts) that gives the same bits as the generic path below, which serves every
+ * (sim/models/nomotoKernel.ts) that gives the same bits as the generic path below, which serves every
  * other model (RK4 over `model.derivatives`). Any command source — keyboard, schedule, a future
  * per-step autopilot — writes the command column; the kernels read it at the start of each step.
  * On the default geodesy path nothing is allocated per step. (An injected Geodesy — Google's —
  * takes and returns LatLng objects, a few small allocations per step.)
  */
-import type { Geodesy } from '../geo/geodesy';
+import type { Geodesy } from '../../geo/geodesy';
 
-import { Rk4, type Derivatives } from './rk4';
-import { clampCommand, rudderAfter } from './rudder';
+import { Rk4, type Derivatives } from '../models/rk4';
+import { clampCommand, rudderAfter } from '../models/rudder';
 import {
   IDX_EAST,
   IDX_NORTH,
@@ -32,10 +32,10 @@ import {
   type ShipSnapshot,
   type ShipSpec,
   type WorldSnapshot,
-} from './ship';
-import { NomotoModel } from './nomoto';
-import type { CurrentField } from './current';
-import type { WindField } from './wind';
+} from '../ship';
+import { NomotoModel } from '../models/nomoto';
+import type { CurrentField } from '../environment/current';
+import type { WindField } from '../environment/wind';
 import {
   DEFAULT_SPEED_T_PRIME,
   ENGINE_ORDER_FRACTION,
@@ -44,15 +44,15 @@ import {
   supportsAstern,
   type EngineCommand,
   type EngineOrder,
-} from './engine';
-import { stepNomotoShips } from './nomotoKernel';
-import { SHIP_COLUMN_NAMES, ShipColumns, type ShipColumnName } from './shipColumns';
-import { createWorldColumns, ensureWorldColumns, type WorldColumns } from './worldColumns';
-import { degToRad, mpsToKn, radToDeg, wrapDeg360 } from '../units/units';
-import { offsetAllRad, wrapLngRad as wrapLngRadSafe } from '../geo/spherical';
-import { requirePositive, requireFinite, ParameterError } from './validation';
+} from '../models/engine';
+import { stepNomotoShips } from '../models/nomotoKernel';
+import { SHIP_COLUMN_NAMES, ShipColumns, type ShipColumnName } from '../shipColumns';
+import { createWorldColumns, ensureWorldColumns, type WorldColumns } from '../worldColumns';
+import { degToRad, mpsToKn, radToDeg, wrapDeg360 } from '../../units/units';
+import { offsetAllRad, wrapLngRad as wrapLngRadSafe } from '../../geo/spherical';
+import { requirePositive, requireFinite, ParameterError } from '../validation';
 
-export type { WorldColumns } from './worldColumns';
+export type { WorldColumns } from '../worldColumns';
 
 export const DEFAULT_DT_S = 0.05;
 
@@ -657,7 +657,7 @@ export class World {
     const cE = this.cols.currentEastMps[i];
     const w = this.wind;
     return {
-      // The wind's direction is steady; its gusts change the speed only (sim/wind.ts).
+      // The wind's direction is steady; its gusts change the speed only (sim/environment/wind.ts).
       windKn: w ? mpsToKn(w.speedAt(this.tS)) : 0,
       windFromDeg: w ? wrapDeg360(radToDeg(w.fromRad)) : 0,
       currentKn: mpsToKn(Math.sqrt(cN * cN + cE * cE)),

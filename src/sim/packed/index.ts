@@ -17,7 +17,7 @@ export {
   type PackedHistory,
   type PackedPilots,
   type ShapeToken,
-} from './packed/layout';
-export { packCheckpoint } from './packed/pack';
-export { unpackCheckpoint } from './packed/unpack';
-export { decodePackedCheckpoint, encodePackedCheckpoint } from './packed/text';
+} from './layout';
+export { packCheckpoint } from './pack';
+export { unpackCheckpoint } from './unpack';
+export { decodePackedCheckpoint, encodePackedCheckpoint } from './text';

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../src/sim/world';
-import { DEFAULT_SPEED_T_PRIME, ENGINE_RAMP_S } from '../../../src/sim/engine';
-import { createMmgModel } from '../../../src/sim/presets/index';
-import type { ShipSpec } from '../../../src/sim/ship';
-import { degToRad, knToMps, mpsToKn } from '../../../src/units/units';
-import { buildWorld, loadScenario, recordedScenario } from '../../../src/io/scenario';
-import { vlccSpec } from '../helpers';
+import { World } from '../../../../src/sim/world/world';
+import { DEFAULT_SPEED_T_PRIME, ENGINE_RAMP_S } from '../../../../src/sim/models/engine';
+import { createMmgModel } from '../../../../src/sim/presets/index';
+import type { ShipSpec } from '../../../../src/sim/ship';
+import { degToRad, knToMps, mpsToKn } from '../../../../src/units/units';
+import { buildWorld, loadScenario, recordedScenario } from '../../../../src/io/scenario';
+import { vlccSpec } from '../../helpers';
 
 const U = knToMps(15.5);
 

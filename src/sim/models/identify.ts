@@ -14,8 +14,8 @@
  * The fit error is reported as the RMS and maximum difference between the recorded and the fitted
  * response. Radians, seconds and metres inside; degree fields are named so.
  */
-import { unwrapHeadings } from './trials/track';
-import { degToRad, radToDeg } from '../units/units';
+import { unwrapHeadings } from '../trials/track';
+import { degToRad, radToDeg } from '../../units/units';
 
 export interface IdentifyInput {
   /** Sample times, s (increasing, at least 10 samples). */

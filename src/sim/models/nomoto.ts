@@ -10,8 +10,8 @@
  * Closed forms for a step rudder δ from rest: r(t) = Kδ(1 − e^(−t/T)),
  * ψ(t) = ψ0 + Kδ(t − T(1 − e^(−t/T))); steady turning radius U/(Kδ).
  */
-import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipModel } from './ship';
-import { requirePositive } from './validation';
+import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipModel } from '../ship';
+import { requirePositive } from '../validation';
 
 export interface NomotoParams {
   /** Non-dimensional gain index K′ (–). */

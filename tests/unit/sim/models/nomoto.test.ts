@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { NomotoModel, nomotoIndices } from '../../../src/sim/nomoto';
-import { World } from '../../../src/sim/world';
-import { IDX_PSI, IDX_R } from '../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../src/units/units';
-import { vlccSpec } from '../helpers';
+import { NomotoModel, nomotoIndices } from '../../../../src/sim/models/nomoto';
+import { World } from '../../../../src/sim/world/world';
+import { IDX_PSI, IDX_R } from '../../../../src/sim/ship';
+import { degToRad, knToMps } from '../../../../src/units/units';
+import { vlccSpec } from '../../helpers';
 
 const U = knToMps(15.5);
 const { kPerS: K, tS: T } = nomotoIndices({ kPrime: 1.4, tPrime: 2.9, lengthM: 320, speedMps: U });

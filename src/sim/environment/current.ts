@@ -1,7 +1,7 @@
 /**
  * Sea current: the water's velocity over the ground, as north/east components in m/s.
  * A ship moves through the water by its model and over the ground by that motion plus the
- * current (sim/world.ts). Conventions: set = the direction the water flows TOWARD, clockwise
+ * current (sim/world/world.ts). Conventions: set = the direction the water flows TOWARD, clockwise
  * from true north (radians here; degrees only in the scenario file); drift = its speed.
  *
  * Two fields:
@@ -12,8 +12,8 @@
  *     the field equals that point's current exactly.
  * The field is steady (no tidal time dependence): evaluated at a ship's position once per step.
  */
-import { distanceRad } from '../geo/spherical';
-import { ParameterError, requireFinite } from './validation';
+import { distanceRad } from '../../geo/spherical';
+import { ParameterError, requireFinite } from '../validation';
 
 export interface CurrentField {
   /** Writes the current at (lat, lng) into out[0] (north, m/s) and out[1] (east, m/s). */

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { World } from '../../../src/sim/world';
-import { NomotoModel } from '../../../src/sim/nomoto';
-import { sphericalGeodesy } from '../../../src/geo/spherical';
-import type { ShipModel, ShipSpec } from '../../../src/sim/ship';
-import { degToRad } from '../../../src/units/units';
+import { World } from '../../../../src/sim/world/world';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
+import { sphericalGeodesy } from '../../../../src/geo/spherical';
+import type { ShipModel, ShipSpec } from '../../../../src/sim/ship';
+import { degToRad } from '../../../../src/units/units';
 
 /**
  * The same Nomoto model behind a plain object: World does not recognise it as a NomotoModel, so

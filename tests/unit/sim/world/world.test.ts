@@ -1,12 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { World } from '../../../src/sim/world';
-import { FixedStepAccumulator } from '../../../src/app/run/accumulator';
-import { EARTH_RADIUS_M, distanceRad, sphericalGeodesy } from '../../../src/geo/spherical';
-import { Rk4 } from '../../../src/sim/rk4';
-import { nomotoIndices } from '../../../src/sim/nomoto';
-import { degToRad, knToMps } from '../../../src/units/units';
-import { vlccSpec } from '../helpers';
+import { World } from '../../../../src/sim/world/world';
+import { FixedStepAccumulator } from '../../../../src/app/run/accumulator';
+import { EARTH_RADIUS_M, distanceRad, sphericalGeodesy } from '../../../../src/geo/spherical';
+import { Rk4 } from '../../../../src/sim/models/rk4';
+import { nomotoIndices } from '../../../../src/sim/models/nomoto';
+import { degToRad, knToMps } from '../../../../src/units/units';
+import { vlccSpec } from '../../helpers';
 
 // A manoeuvre with a turn, a reversal and midships: 300 s.
 const commands = [
@@ -248,8 +248,8 @@ describe('fixed-step accumulator', () => {
 
 describe('world snapshot: wind and current at the ship', () => {
   it('present only with an environment; wind from, current to, in knots and degrees', async () => {
-    const { UniformCurrent } = await import('../../../src/sim/current');
-    const { WindField } = await import('../../../src/sim/wind');
+    const { UniformCurrent } = await import('../../../../src/sim/environment/current');
+    const { WindField } = await import('../../../../src/sim/environment/wind');
     const plain = new World();
     plain.addShip(vlccSpec());
     const s = plain.shipSnapshot(0);
@@ -273,7 +273,7 @@ describe('world snapshot: wind and current at the ship', () => {
 
 describe('speed through the water', () => {
   it('Nomoto after Half Ahead: the engine-ordered speed it makes; MMG: its model’s U', async () => {
-    const { createMmgModel } = await import('../../../src/sim/presets/index');
+    const { createMmgModel } = await import('../../../../src/sim/presets/index');
     const w = new World({ dtS: 0.5 });
     w.addShip(vlccSpec({ commands: [] }));
     w.addShip({

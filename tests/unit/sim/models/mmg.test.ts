@@ -1,12 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { IDX_U, IDX_V, MmgModel, solvePropRevs, type MmgParams } from '../../../src/sim/mmg';
-import { KVLCC2, createMmgModel } from '../../../src/sim/presets/index';
-import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipSpec } from '../../../src/sim/ship';
-import { World } from '../../../src/sim/world';
-import { Rk4 } from '../../../src/sim/rk4';
-import { rudderAfter } from '../../../src/sim/rudder';
-import { degToRad, knToMps, mpsToKn } from '../../../src/units/units';
-import { ParameterError } from '../../../src/sim/validation';
+import { IDX_U, IDX_V, MmgModel, solvePropRevs, type MmgParams } from '../../../../src/sim/models/mmg';
+import { KVLCC2, createMmgModel } from '../../../../src/sim/presets/index';
+import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipSpec } from '../../../../src/sim/ship';
+import { World } from '../../../../src/sim/world/world';
+import { Rk4 } from '../../../../src/sim/models/rk4';
+import { rudderAfter } from '../../../../src/sim/models/rudder';
+import { degToRad, knToMps, mpsToKn } from '../../../../src/units/units';
+import { ParameterError } from '../../../../src/sim/validation';
 
 const U = knToMps(15.5);
 

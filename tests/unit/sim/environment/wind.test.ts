@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { World } from '../../../src/sim/world';
-import { IsherwoodWind, WindField, mulberry32 } from '../../../src/sim/wind';
-import { KVLCC2_WINDAGE, createMmgModel } from '../../../src/sim/presets/index';
-import { IDX_R, type ShipSpec } from '../../../src/sim/ship';
-import { IDX_V } from '../../../src/sim/mmg';
-import { degToRad, knToMps } from '../../../src/units/units';
+import { World } from '../../../../src/sim/world/world';
+import { IsherwoodWind, WindField, mulberry32 } from '../../../../src/sim/environment/wind';
+import { KVLCC2_WINDAGE, createMmgModel } from '../../../../src/sim/presets/index';
+import { IDX_R, type ShipSpec } from '../../../../src/sim/ship';
+import { IDX_V } from '../../../../src/sim/models/mmg';
+import { degToRad, knToMps } from '../../../../src/units/units';
 
 function kvlcc2(): ShipSpec {
   return {

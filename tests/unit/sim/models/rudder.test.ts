@@ -1,14 +1,14 @@
 /**
- * The rudder as the world moves it (sim/rudder.ts's clampCommand and rudderAfter, inside
+ * The rudder as the world moves it (sim/models/rudder.ts's clampCommand and rudderAfter, inside
  * World.step): ramps at the rudder velocity, stops at the command, the command clamped to the
  * ship's own limit, never beyond it, and reverses mid-swing at the same rate.
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { rudderAfter } from '../../../src/sim/rudder';
-import { degToRad, radToDeg } from '../../../src/units/units';
-import { World } from '../../../src/sim/world';
-import { vlccSpec } from '../helpers';
+import { rudderAfter } from '../../../../src/sim/models/rudder';
+import { degToRad, radToDeg } from '../../../../src/units/units';
+import { World } from '../../../../src/sim/world/world';
+import { vlccSpec } from '../../helpers';
 
 const rate = degToRad(1.76);
 const max = degToRad(35);

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { World } from '../../../src/sim/world';
-import { PointCurrent, UniformCurrent } from '../../../src/sim/current';
-import { createMmgModel } from '../../../src/sim/presets/index';
-import { IDX_EAST, IDX_NORTH, IDX_PSI, type ShipSpec } from '../../../src/sim/ship';
-import { degToRad, knToMps } from '../../../src/units/units';
-import { vlccSpec } from '../helpers';
+import { World } from '../../../../src/sim/world/world';
+import { PointCurrent, UniformCurrent } from '../../../../src/sim/environment/current';
+import { createMmgModel } from '../../../../src/sim/presets/index';
+import { IDX_EAST, IDX_NORTH, IDX_PSI, type ShipSpec } from '../../../../src/sim/ship';
+import { degToRad, knToMps } from '../../../../src/units/units';
+import { vlccSpec } from '../../helpers';
 
 function mmgSpec(commands: { atS: number; deg: number }[]): ShipSpec {
   return {
@@ -103,7 +103,7 @@ describe('sea current', () => {
 
 describe('trials in a current', () => {
   it('a turning circle in a current is the still-water circle drifted by current × t (transfer grows, advance not)', async () => {
-    const { runTurningTrial } = await import('../../../src/sim/trials/run');
+    const { runTurningTrial } = await import('../../../../src/sim/trials/run');
     const still = runTurningTrial(vlccSpec(), { rudderDeg: 35, untilHeadingChangeDeg: 360 });
     const east = runTurningTrial(vlccSpec(), {
       rudderDeg: 35,

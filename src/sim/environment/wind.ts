@@ -24,7 +24,7 @@
  * period jitter drawn from the scenario's seed (mulberry32), Σ a_k = 1 so |gust| ≤ g. The same
  * gust acts everywhere (spatially uniform) and is a pure function of time: replays are exact.
  */
-import { ParameterError, requireFinite, requirePositive } from './validation';
+import { ParameterError, requireFinite, requirePositive } from '../validation';
 
 /** Density of air at 20 °C, kg/m³ (as in Fossen 2021 §10.1). */
 export const AIR_DENSITY_KG_PER_M3 = 1.224;

@@ -5,11 +5,11 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { sphericalGeodesy } from '../../../src/geo/spherical';
-import { UniformCurrent } from '../../../src/sim/current';
-import { RecordedTrackModel, type TrackFix } from '../../../src/sim/recordedTrack';
-import { degToRad, radToDeg, wrapDeg180 } from '../../../src/units/units';
-import { World } from '../../../src/sim/world';
+import { sphericalGeodesy } from '../../../../src/geo/spherical';
+import { UniformCurrent } from '../../../../src/sim/environment/current';
+import { RecordedTrackModel, type TrackFix } from '../../../../src/sim/models/recordedTrack';
+import { degToRad, radToDeg, wrapDeg180 } from '../../../../src/units/units';
+import { World } from '../../../../src/sim/world/world';
 
 function worldWith(fixes: TrackFix[], env?: ConstructorParameters<typeof World>[0]) {
   const w = new World({ dtS: 0.05, ...env });

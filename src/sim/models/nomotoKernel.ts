@@ -1,17 +1,17 @@
 /**
- * The batch stepping kernel for Nomoto ships (sim/nomoto.ts): one flat loop over the world's
+ * The batch stepping kernel for Nomoto ships (sim/models/nomoto.ts): one flat loop over the world's
  * columns that does, per ship, exactly what the generic path (Rk4 over NomotoModel.derivatives
  * with the rudder ramp, then the spherical offset) does — the same floating-point expressions in
  * the same order, so results are bit-for-bit those of the generic path — without closures, calls
  * per derivative or per-ship objects:
- *   - the rudder ramp (sim/rudder.ts `rudderAfter`) is evaluated once per RK4 stage time
+ *   - the rudder ramp (sim/models/rudder.ts `rudderAfter`) is evaluated once per RK4 stage time
  *     (τ = 0, h/2, h) instead of in each of the four derivative calls, and not at all when the
  *     rudder stands at its command; a step in which the ramp ends is split there (as World does);
  *   - T·ṙ + r = K·δ, ṅ = U cos ψ, ė = U sin ψ, ψ̇ = r are integrated by classical RK4 in locals;
  *   - the step's north/east displacement is left in the step columns for the world's position
  *     pass on the sphere (geo/spherical.ts `offsetAllRad`).
  */
-import type { ShipColumns } from './shipColumns';
+import type { ShipColumns } from '../shipColumns';
 
 /**
  * Advances the ships listed in `lane[0..count)` by one step `dt`. `states[i]` is ship i's state

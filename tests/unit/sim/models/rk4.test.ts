@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { Rk4 } from '../../../src/sim/rk4';
+import { Rk4 } from '../../../../src/sim/models/rk4';
 
 describe('RK4', () => {
   // y' = -y + sin t has the exact solution y = (sin t − cos t)/2 + C e^{−t}; with y(0)=1, C = 1.5.

@@ -5,7 +5,7 @@
  * dead slow/slow/half/full astern. Each ahead order is a fraction of Full Ahead, and a ship's
  * scenario `speedKn` is its Full Ahead speed (the speed it starts at):
  *   - MMG ships: propeller revolutions n = fraction × n_full, n_full the revolutions that hold
- *     `speedKn` on a straight course (sim/mmg.ts solvePropRevs). The actual revolutions follow
+ *     `speedKn` on a straight course (sim/models/mmg.ts solvePropRevs). The actual revolutions follow
  *     the ordered ones at a limited rate (like the rudder): from stop to full in ENGINE_RAMP_S.
  *   - Nomoto ships: commanded speed U_c = fraction × U_full, reached with a first-order response
  *     U̇ = (U_c − U)/T_U, T_U = T′_U·L/U_full; K = K′U/L and T = T′L/U follow the actual U.
@@ -17,7 +17,7 @@
  * Astern orders (negative fractions):
  *   - MMG ships: negative revolutions n = fraction × n_full, ramped through zero at the same rate
  *     (Full Ahead → Full Astern takes 2·ENGINE_RAMP_S); the astern thrust is modelled in
- *     sim/mmg.ts (a documented simplification of the second quadrant: see ASTERN_THRUST_RATIO).
+ *     sim/models/mmg.ts (a documented simplification of the second quadrant: see ASTERN_THRUST_RATIO).
  *   - Nomoto ships: refused with a message. K = K′U/L and T = T′L/U are fitted for a ship with
  *     headway; with U < 0 the first-order yaw equation turns unstable (T < 0), so a Nomoto ship
  *     can be stopped (Stop: U → 0) but not driven astern.

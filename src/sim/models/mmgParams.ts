@@ -1,9 +1,9 @@
 /**
  * The MMG parameter record: every coefficient of the MMG standard method (Yasukawa & Yoshimura
- * 2015; equations in sim/mmg.ts), with units, the list of its keys for reading a scenario file's
+ * 2015; equations in sim/models/mmg.ts), with units, the list of its keys for reading a scenario file's
  * `model.params`, and the checks a parameter set must pass before a model is built from it.
  */
-import { ParameterError, requireFinite, requirePositive } from './validation';
+import { ParameterError, requireFinite, requirePositive } from '../validation';
 
 /** A complete MMG parameter set. Names are the scenario file's `model.params` keys. */
 export interface MmgParams {

@@ -16,8 +16,8 @@
  * of ≤ |Δv|·dt/6 at each fix; so the motion is also pulled toward the nominal track position and
  * heading with a HOLD_S time constant, and such errors decay instead of adding up over a long track.
  */
-import { EARTH_RADIUS_M } from '../geo/spherical';
-import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipModel } from './ship';
+import { EARTH_RADIUS_M } from '../../geo/spherical';
+import { IDX_EAST, IDX_NORTH, IDX_PSI, IDX_R, type ShipModel } from '../ship';
 
 /** Lag of the shown rate of turn behind the track's turning rate, s. */
 export const ROT_LAG_S = 2;
