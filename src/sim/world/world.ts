@@ -3,25 +3,21 @@
  * only as whole steps of `dtS`, and simulated time is `stepCount·dtS`, so the same scenario gives
  * the identical trajectory whatever the frame pattern or time acceleration of the caller.
  *
- * Per step and ship: the model's state (north/east in the local tangent plane, heading, rate of
- * turn, model extras) is advanced by RK4 with the exact rudder ramp inside the step (split where
- * the ramp ends); then the step's north/east displacement is applied to the geographic position
- * with the spherical offset formula (any quadrant, the antimeridian). After the step, scheduled
- * rudder commands due by the new time take effect.
- *
- * Storage is columnar (sim/shipColumns.ts): positions, rudder angle and command, limits, distance
- * run are typed-array columns indexed by ship; each ship's state vector is its own Float64Array
- * (what `state(i)` returns, live). Nomoto ships are stepped by a batch kernel
- * (sim/models/nomotoKernel.ts) that gives the same bits as the generic path below, which serves every
- * other model (RK4 over `model.derivatives`). Any command source — keyboard, schedule, a future
- * per-step autopilot — writes the command column; the kernels read it at the start of each step.
- * On the default geodesy path nothing is allocated per step. (An injected Geodesy — Google's —
- * takes and returns LatLng objects, a few small allocations per step.)
+ * The world is a store and an ordered list of systems over it (the model: bitECS's pipe, systems
+ * in a fixed order over structure-of-arrays components):
+ *   - the store (world/store.ts): columns per ship (sim/shipColumns.ts: position, rudder angle and
+ *     command, limits, Nomoto K/T/U, propeller revolutions, current at the ship …), each ship's
+ *     state vector (what `state(i)` returns, live), its spec, model, command channels and pilot;
+ *   - the step (world/system.ts STEP_ORDER, one file each in world/systems/): pilots, the place of
+ *     avoidance (none yet), ambient (current at each ship, wind now), the Nomoto batch kernel, the
+ *     generic RK4 kernel of every other model, propeller revolutions, drift, position on the
+ *     sphere, then the scheduled commands due by the step's end;
+ *   - the API below: ships, commands, pilots, state and snapshots, checkpoints (world/state.ts).
+ * Any command source — keyboard, schedule, an autopilot — writes the command column; the kernels
+ * read it at the start of each step. On the default geodesy path nothing is allocated per step.
  */
 import type { Geodesy } from '../../geo/geodesy';
 
-import { Rk4, type Derivatives } from '../models/rk4';
-import { clampCommand, rudderAfter } from '../models/rudder';
 import {
   IDX_EAST,
   IDX_NORTH,
@@ -33,26 +29,29 @@ import {
   type ShipSpec,
   type WorldSnapshot,
 } from '../ship';
-import { NomotoModel } from '../models/nomoto';
 import type { CurrentField } from '../environment/current';
 import type { WindField } from '../environment/wind';
-import {
-  DEFAULT_SPEED_T_PRIME,
-  ENGINE_ORDER_FRACTION,
-  ENGINE_RAMP_S,
-  engineOrderError,
-  supportsAstern,
-  type EngineCommand,
-  type EngineOrder,
-} from '../models/engine';
-import { stepNomotoShips } from '../models/nomotoKernel';
-import { SHIP_COLUMN_NAMES, ShipColumns, type ShipColumnName } from '../shipColumns';
+import { engineOrderError, supportsAstern, type EngineCommand, type EngineOrder } from '../models/engine';
+import type { ShipColumns } from '../shipColumns';
 import { createWorldColumns, ensureWorldColumns, type WorldColumns } from '../worldColumns';
-import { degToRad, mpsToKn, radToDeg, wrapDeg360 } from '../../units/units';
-import { offsetAllRad, wrapLngRad as wrapLngRadSafe } from '../../geo/spherical';
+import { mpsToKn, radToDeg, wrapDeg360 } from '../../units/units';
 import { requirePositive, requireFinite, ParameterError } from '../validation';
+import { ShipStore } from './store';
+import { inStepOrder, type StepSystem } from './system';
+import { checkShipSpec } from './shipSpecCheck';
+import { exportWorldState, importWorldState, type WorldState } from './state';
+import { PilotsSystem, type StepPilot } from './systems/pilots';
+import { AmbientSystem } from './systems/ambient';
+import { NomotoKernelSystem } from './systems/nomotoKernel';
+import { ModelKernelSystem } from './systems/modelKernel';
+import { PropellerRevsSystem } from './systems/propellerRevs';
+import { DriftSystem } from './systems/drift';
+import { PositionSystem } from './systems/position';
+import { applyDueCommands, SchedulesSystem } from './systems/schedules';
 
 export type { WorldColumns } from '../worldColumns';
+export type { StepPilot } from './systems/pilots';
+export type { WorldState } from './state';
 
 export const DEFAULT_DT_S = 0.05;
 
@@ -74,101 +73,44 @@ export interface WorldEnvironment {
   readonly wind?: WindField;
 }
 
-/**
- * Something that steers a ship — an autopilot (src/sim/autopilot/): asked at the start of every
- * step, before any ship moves, and commands through setRudderCommand like any other source.
- */
-export interface StepPilot {
-  beforeStep(world: World, index: number): void;
-}
-
-/**
- * What a world carries from one step to the next, as copies (World.exportState; kept and encoded
- * by sim/worldCheckpoint.ts, which adds the pilots). Specs, models and schedules are not in it:
- * they come from the scenario the world is built from again.
- */
-export interface WorldState {
-  readonly dtS: number;
-  readonly stepCount: number;
-  readonly shipCount: number;
-  /** Every ShipColumns column, `shipCount` long. */
-  readonly columns: Readonly<Record<ShipColumnName, Float64Array>>;
-  /** Each ship's state vector. */
-  readonly states: readonly Float64Array[];
-  readonly engineOrders: readonly EngineOrder[];
-  /**
-   * Propeller revolutions each model was last set to (NaN: no propeller) — one step behind the
-   * column; not read by the next step, but by an autopilot's steering profile when it engages.
-   */
-  readonly modelRevPerS: Float64Array;
-  /** The commands received so far (omitted: rebuilt from the schedules, see importState). */
-  readonly history?: {
-    readonly rudder: readonly (readonly RudderCommand[])[];
-    readonly engine: readonly (readonly EngineCommand[])[];
-  };
-}
-
-/** A growable list of ship indices (a kernel's lane). */
-class Lane {
-  ships = new Int32Array(16);
-  count = 0;
-  push(i: number): void {
-    if (this.count === this.ships.length) {
-      const more = new Int32Array(this.ships.length * 2);
-      more.set(this.ships);
-      this.ships = more;
-    }
-    this.ships[this.count++] = i;
-  }
-}
-
 export class World {
   readonly dtS: number;
   stepCount = 0;
-  private readonly cols = new ShipColumns();
-  private readonly specs: ShipSpec[] = [];
-  private readonly models: ShipModel[] = [];
-  private readonly states: Float64Array[] = [];
-  private readonly schedules: (readonly RudderCommand[])[] = [];
-  private readonly nextCommand: number[] = [];
-  private readonly recorded: RudderCommand[][] = [];
-  private readonly engineSchedules: (readonly EngineCommand[])[] = [];
-  private readonly nextEngine: number[] = [];
-  private readonly engineRecorded: EngineCommand[][] = [];
-  private readonly engineOrders: EngineOrder[] = [];
-  private readonly isNomoto: boolean[] = [];
+  private readonly store = new ShipStore();
+  // The store's components under the names the snapshot methods below read.
+  private readonly cols: ShipColumns = this.store.cols;
+  private readonly specs: ShipSpec[] = this.store.specs;
+  private readonly models: ShipModel[] = this.store.models;
+  private readonly states: Float64Array[] = this.store.states;
+  private readonly engineOrders: EngineOrder[] = this.store.engineOrders;
+  private readonly isNomoto: boolean[] = this.store.isNomoto;
   private readonly current: CurrentField | null;
   private readonly wind: WindField | null;
   private readonly vec = new Float64Array(2);
-  /** Nomoto ships (batch kernel) and all others (generic RK4 over the model). */
-  private readonly nomotoLane = new Lane();
-  private readonly genericLane = new Lane();
-  private readonly pilots: (StepPilot | null)[] = [];
-  private pilotCount = 0;
-  private readonly solvers = new Map<number, Rk4>();
-  private readonly geodesy: Geodesy | undefined;
+  private readonly modelKernel: ModelKernelSystem;
+  /** The step's systems, in STEP_ORDER. */
+  private readonly systems: readonly StepSystem[];
   private readonly ownColumns = createWorldColumns();
-  // The ship the generic RK4 right-hand side is evaluating, and its rudder ramp.
-  private curModel: ShipModel | null = null;
-  private curRudderRad = 0;
-  private curCommandRad = 0;
-  private curRateRadPerS = 0;
-  /** The RK4 right-hand side of the current ship: its model with the rudder angle at τ. */
-  private readonly deriv: Derivatives = (tauS, y, dydt) => {
-    (this.curModel as ShipModel).derivatives(
-      y,
-      rudderAfter(this.curRudderRad, this.curCommandRad, this.curRateRadPerS, tauS),
-      dydt,
-    );
-  };
 
   constructor(options: WorldOptions = {}) {
     const dtS = options.dtS ?? DEFAULT_DT_S;
     requirePositive('dtS', dtS);
     this.dtS = dtS;
-    this.geodesy = options.geodesy;
     this.current = options.environment?.current ?? null;
     this.wind = options.environment?.wind ?? null;
+    const store = this.store;
+    this.modelKernel = new ModelKernelSystem(store, this.wind !== null || this.current !== null);
+    this.systems = inStepOrder({
+      pilots: new PilotsSystem(store, this),
+      avoidance: null,
+      ambient: new AmbientSystem(store, this.current, this.wind),
+      nomotoKernel: new NomotoKernelSystem(store),
+      modelKernel: this.modelKernel,
+      propellerRevs: new PropellerRevsSystem(store),
+      drift: new DriftSystem(store, this.current !== null),
+      position: new PositionSystem(store, options.geodesy),
+      schedules: new SchedulesSystem(store),
+    });
   }
 
   /** Simulated time, s. */
@@ -182,85 +124,16 @@ export class World {
 
   /** Adds a ship at its start; returns its index. Throws ParameterError on a bad spec. */
   addShip(spec: ShipSpec): number {
-    requirePositive('lengthM', spec.lengthM);
-    requirePositive('breadthM', spec.breadthM);
-    // Infinity is allowed: an instantaneous rudder (closed-form checks).
-    if (!(spec.rudder.rateRadPerS > 0))
-      throw new ParameterError('rudder.rateRadPerS', 'must be > 0', spec.rudder.rateRadPerS);
-    requirePositive('rudder.maxRad', spec.rudder.maxRad);
-    if (spec.rudder.maxRad >= Math.PI / 2)
-      throw new ParameterError('rudder.maxRad', 'must be < π/2', spec.rudder.maxRad);
-    requireFinite('start.latRad', spec.start.latRad);
-    requireFinite('start.lngRad', spec.start.lngRad);
-    requireFinite('start.headingRad', spec.start.headingRad);
-    if (Math.abs(spec.start.latRad) > Math.PI / 2)
-      throw new ParameterError('start.latRad', 'must be within ±π/2', spec.start.latRad);
-    const schedule = [...(spec.rudderCommands ?? [])].sort((a, b) => a.atS - b.atS);
-    for (const c of schedule) {
-      requireFinite('rudderCommands.atS', c.atS);
-      requireFinite('rudderCommands.rad', c.rad);
-    }
-    const engineSchedule = [...(spec.engineCommands ?? [])].sort((a, b) => a.atS - b.atS);
-    for (const c of engineSchedule) {
-      requireFinite('engineCommands.atS', c.atS);
-      const why = engineOrderError(c.order, supportsAstern(spec.model));
-      if (why) throw new ParameterError('engineCommands.order', why, c.order);
-    }
-    const model = spec.model;
-    const state = new Float64Array(model.stateSize);
-    model.initState(state, spec.start.headingRad);
+    const { rudder, engine } = checkShipSpec(spec);
+    const i = this.store.add(spec, rudder, engine);
+    if (!this.isNomoto[i]) this.modelKernel.addStateSize(spec.model.stateSize);
     const c = this.cols;
-    const i = c.add();
-    this.specs.push(spec);
-    this.models.push(model);
-    this.states.push(state);
-    this.schedules.push(schedule);
-    this.nextCommand.push(0);
-    this.recorded.push([]);
-    this.engineSchedules.push(engineSchedule);
-    this.nextEngine.push(0);
-    this.engineRecorded.push([]);
-    this.engineOrders.push('full_ahead');
-    c.nextEngineAtS[i] = engineSchedule.length ? engineSchedule[0].atS : Infinity;
-    c.latRad[i] = spec.start.latRad;
-    c.lngRad[i] = wrapLngRadSafe(spec.start.lngRad);
-    c.rudderRad[i] = 0;
-    c.commandRad[i] = 0;
-    c.rateRadPerS[i] = spec.rudder.rateRadPerS;
-    c.maxRad[i] = spec.rudder.maxRad;
-    c.distanceRunM[i] = 0;
-    c.nextCommandAtS[i] = schedule.length ? schedule[0].atS : Infinity;
-    const nomoto = model instanceof NomotoModel && model.stateSize === 4;
-    this.isNomoto.push(nomoto);
-    if (nomoto) {
-      c.kPerS[i] = model.kPerS;
-      c.tS[i] = model.tS;
-      c.speedMps[i] = model.speed;
-      c.speedCommandMps[i] = model.speed;
-      c.kPrime[i] = model.params.kPrime;
-      c.tPrime[i] = model.params.tPrime;
-      c.lengthM[i] = model.lengthM;
-      c.speedTauS[i] = (DEFAULT_SPEED_T_PRIME * model.lengthM) / model.speed;
-      c.fullAhead[i] = model.speed;
-      this.nomotoLane.push(i);
-    } else {
-      if (!this.solvers.has(model.stateSize)) this.solvers.set(model.stateSize, new Rk4(model.stateSize));
-      this.genericLane.push(i);
-      const full = model.fullRevPerS ?? 0;
-      c.fullAhead[i] = full;
-      c.propRevPerS[i] = full;
-      c.propRevCommand[i] = full;
-      c.propRevRate[i] = full / ENGINE_RAMP_S;
-    }
-    c.currentNorthMps[i] = 0;
-    c.currentEastMps[i] = 0;
     if (this.current) {
       this.current.velocityAt(c.latRad[i], c.lngRad[i], this.vec);
       c.currentNorthMps[i] = this.vec[0];
       c.currentEastMps[i] = this.vec[1];
     }
-    this.applyDueCommands(i);
-    this.applyDueEngine(i);
+    applyDueCommands(this.store, this.tS, this.dtS);
     return i;
   }
 
@@ -273,18 +146,13 @@ export class World {
   setRudderCommand(index: number, commandRad: number): void {
     requireFinite('commandRad', commandRad);
     this.check(index);
-    const clamped = clampCommand(commandRad, this.cols.maxRad[index]);
-    this.cols.commandRad[index] = clamped;
-    const rec = this.recorded[index];
-    const last = rec[rec.length - 1];
-    const atS = this.tS;
-    if (last && last.atS === atS) rec[rec.length - 1] = { atS, rad: clamped };
-    else rec.push({ atS, rad: clamped });
+    this.store.rudder[index].give({ atS: this.tS, rad: commandRad }, this.tS);
   }
 
   /** The rudder commands this ship actually received (schedule and live), in scenario form. */
   commandHistory(index: number): readonly RudderCommand[] {
-    return this.recorded[index];
+    this.check(index);
+    return this.store.rudder[index].history;
   }
 
   /** A live engine order (the telegraph), effective from the next step and recorded. */
@@ -292,17 +160,13 @@ export class World {
     this.check(index);
     const why = engineOrderError(order, supportsAstern(this.models[index]));
     if (why) throw new ParameterError('order', why, order);
-    this.setOrder(index, order);
-    const rec = this.engineRecorded[index];
-    const last = rec[rec.length - 1];
-    const atS = this.tS;
-    if (last && last.atS === atS) rec[rec.length - 1] = { atS, order };
-    else rec.push({ atS, order });
+    this.store.engine[index].give({ atS: this.tS, order }, this.tS);
   }
 
   /** The engine orders this ship actually received (schedule and live), in scenario form. */
   engineHistory(index: number): readonly EngineCommand[] {
-    return this.engineRecorded[index];
+    this.check(index);
+    return this.store.engine[index].history;
   }
 
   /** Propeller revolutions in use (models with a propeller), 1/s; 0 for others. */
@@ -316,235 +180,46 @@ export class World {
     return this.engineOrders[index];
   }
 
-  private setOrder(i: number, order: EngineOrder): void {
-    const c = this.cols;
-    this.engineOrders[i] = order;
-    const f = ENGINE_ORDER_FRACTION[order];
-    if (this.isNomoto[i]) c.speedCommandMps[i] = f * c.fullAhead[i];
-    else c.propRevCommand[i] = f * c.fullAhead[i];
-  }
-
   /** Puts ship `index` under `pilot` (null: no pilot; its schedule and live commands steer it). */
   setAutopilot(index: number, pilot: StepPilot | null): void {
     if (!this.specs[index]) throw new RangeError(`no ship ${index}`);
-    while (this.pilots.length <= index) this.pilots.push(null);
-    this.pilotCount += (pilot ? 1 : 0) - (this.pilots[index] ? 1 : 0);
-    this.pilots[index] = pilot;
+    const s = this.store;
+    while (s.pilots.length <= index) s.pilots.push(null);
+    s.pilotCount += (pilot ? 1 : 0) - (s.pilots[index] ? 1 : 0);
+    s.pilots[index] = pilot;
   }
 
   autopilot(index: number): StepPilot | null {
-    return this.pilots[index] ?? null;
+    return this.store.pilots[index] ?? null;
   }
 
   /** This world's state as copies (see WorldState); with the command histories unless told not to. */
   exportState(withHistory = true): WorldState {
-    const n = this.cols.count;
-    const columns = {} as Record<ShipColumnName, Float64Array>;
-    for (const name of SHIP_COLUMN_NAMES) columns[name] = this.cols[name].slice(0, n);
-    return {
-      dtS: this.dtS,
-      stepCount: this.stepCount,
-      shipCount: n,
-      columns,
-      states: this.states.map((y) => y.slice()),
-      engineOrders: [...this.engineOrders],
-      modelRevPerS: Float64Array.from(this.models, (m) => (m as { propRevPerS?: number }).propRevPerS ?? NaN),
-      ...(withHistory
-        ? {
-            history: {
-              rudder: this.recorded.map((r) => r.map((c) => ({ ...c }))),
-              engine: this.engineRecorded.map((r) => r.map((c) => ({ ...c }))),
-            },
-          }
-        : {}),
-    };
+    return exportWorldState(this.store, this.dtS, this.stepCount, withHistory);
   }
 
   /**
-   * Puts this world — built from the same ships (any schedules) — into state `s`: stepping on
-   * gives the bits the world `s` came from would have given. Each schedule resumes at its first
-   * command after `s`'s time (the cursor step() would have reached). Without `s.history`, each
-   * ship's command history becomes its schedule up to that time (right for a world built from a
-   * recorded scenario, whose schedule is the history). Pilots: sim/worldCheckpoint.ts.
+   * Puts this world — built from the same ships (any schedules) — into state `s` (world/state.ts
+   * importWorldState); pilots: sim/packed/restore.ts.
    */
   importState(s: WorldState): void {
-    const n = this.cols.count;
-    if (s.shipCount !== n) throw new RangeError(`the checkpoint has ${s.shipCount} ships, the world ${n}`);
-    if (s.dtS !== this.dtS)
-      throw new RangeError(`the checkpoint's dtS is ${s.dtS} s, the world's ${this.dtS} s`);
-    for (let i = 0; i < n; i++)
-      if (s.states[i]?.length !== this.states[i].length)
-        throw new RangeError(`ship ${i}: the checkpoint's state is not this model's`);
+    importWorldState(this.store, this.dtS, s);
     this.stepCount = s.stepCount;
-    for (const name of SHIP_COLUMN_NAMES) this.cols[name].set(s.columns[name].subarray(0, n));
-    const due = this.tS + this.dtS * 1e-6;
-    for (let i = 0; i < n; i++) {
-      this.states[i].set(s.states[i]);
-      this.engineOrders[i] = s.engineOrders[i];
-      const revs = s.modelRevPerS[i];
-      if (!Number.isNaN(revs)) this.models[i].setPropRevs?.(revs);
-      const rudder = this.schedules[i];
-      let next = 0;
-      while (next < rudder.length && rudder[next].atS <= due) next++;
-      this.nextCommand[i] = next;
-      this.cols.nextCommandAtS[i] = next < rudder.length ? rudder[next].atS : Infinity;
-      const engine = this.engineSchedules[i];
-      let nextEngine = 0;
-      while (nextEngine < engine.length && engine[nextEngine].atS <= due) nextEngine++;
-      this.nextEngine[i] = nextEngine;
-      this.cols.nextEngineAtS[i] = nextEngine < engine.length ? engine[nextEngine].atS : Infinity;
-      const max = this.cols.maxRad[i];
-      this.recorded[i] = s.history
-        ? s.history.rudder[i].map((c) => ({ ...c }))
-        : rudder.slice(0, next).map((c) => ({ atS: c.atS, rad: clampCommand(c.rad, max) }));
-      this.engineRecorded[i] = s.history
-        ? s.history.engine[i].map((c) => ({ ...c }))
-        : engine.slice(0, nextEngine).map((c) => ({ ...c }));
-    }
   }
 
-  /** Advances every ship by one fixed step. */
+  /** Advances every ship by one fixed step: the systems in order, then the clock. */
   step(): void {
-    const dt = this.dtS;
-    if (this.pilotCount > 0) for (let i = 0; i < this.pilots.length; i++) this.pilots[i]?.beforeStep(this, i);
-    const c = this.cols;
-    const n = c.count;
-    if (this.current) {
-      // The current where each ship is at the start of the step (steady over the step).
-      const v = this.vec;
-      for (let i = 0; i < n; i++) {
-        this.current.velocityAt(c.latRad[i], c.lngRad[i], v);
-        c.currentNorthMps[i] = v[0];
-        c.currentEastMps[i] = v[1];
-      }
-    }
-    let windN = 0;
-    let windE = 0;
-    if (this.wind) {
-      this.wind.velocityAt(this.tS, this.vec);
-      windN = this.vec[0];
-      windE = this.vec[1];
-    }
-    stepNomotoShips(c, this.states, this.nomotoLane.ships, this.nomotoLane.count, dt);
-    const generic = this.genericLane;
-    const ambient = this.wind !== null || this.current !== null;
-    for (let k = 0; k < generic.count; k++) {
-      const i = generic.ships[k];
-      const m = this.models[i];
-      if (m.setPropRevs) m.setPropRevs(c.propRevPerS[i]);
-      if (ambient && m.setAmbient) m.setAmbient(windN, windE, c.currentNorthMps[i], c.currentEastMps[i]);
-      this.stepGeneric(i, dt);
-      // The revolutions follow the order at their rate limit (steady within a step).
-      const nNow = c.propRevPerS[i];
-      const nCmd = c.propRevCommand[i];
-      if (nNow !== nCmd) c.propRevPerS[i] = rudderAfter(nNow, nCmd, c.propRevRate[i], dt);
-    }
-    if (this.current) {
-      // Over the ground: the motion through the water plus the current.
-      for (let i = 0; i < n; i++) {
-        const dN = c.currentNorthMps[i] * dt;
-        const dE = c.currentEastMps[i] * dt;
-        const y = this.states[i];
-        y[IDX_NORTH] += dN;
-        y[IDX_EAST] += dE;
-        c.stepNorthM[i] += dN;
-        c.stepEastM[i] += dE;
-      }
-    }
-    // Then every ship moves on the sphere by its step's north/east displacement.
-    if (this.geodesy) this.moveByGeodesy(this.geodesy);
-    else offsetAllRad(c.count, c.latRad, c.lngRad, c.stepNorthM, c.stepEastM, c.distanceRunM);
+    const dtS = this.dtS;
+    const tS = this.tS;
+    const endS = (this.stepCount + 1) * dtS;
+    const systems = this.systems;
+    for (let k = 0; k < systems.length; k++) systems[k].run(tS, dtS, endS);
     this.stepCount++;
-    // Commands take effect at the first step boundary at or after their time (tolerant of dt rounding).
-    const due = this.tS + this.dtS * 1e-6;
-    const next = c.nextCommandAtS;
-    const nextEngine = c.nextEngineAtS;
-    for (let i = 0; i < n; i++) {
-      if (next[i] <= due) this.applyDueCommands(i);
-      if (nextEngine[i] <= due) this.applyDueEngine(i);
-    }
-  }
-
-  private applyDueEngine(i: number): void {
-    const due = this.tS + this.dtS * 1e-6;
-    const schedule = this.engineSchedules[i];
-    let next = this.nextEngine[i];
-    while (next < schedule.length && schedule[next].atS <= due) {
-      const order = schedule[next++].order;
-      this.setOrder(i, order);
-      this.engineRecorded[i].push({ atS: this.tS, order });
-    }
-    this.nextEngine[i] = next;
-    this.cols.nextEngineAtS[i] = next < schedule.length ? schedule[next].atS : Infinity;
   }
 
   /** Advances `n` whole steps. */
   steps(n: number): void {
     for (let k = 0; k < n; k++) this.step();
-  }
-
-  private applyDueCommands(i: number): void {
-    const due = this.tS + this.dtS * 1e-6;
-    const c = this.cols;
-    const schedule = this.schedules[i];
-    let next = this.nextCommand[i];
-    while (next < schedule.length && schedule[next].atS <= due) {
-      const cmd = clampCommand(schedule[next++].rad, c.maxRad[i]);
-      c.commandRad[i] = cmd;
-      this.recorded[i].push({ atS: this.tS, rad: cmd });
-    }
-    this.nextCommand[i] = next;
-    c.nextCommandAtS[i] = next < schedule.length ? schedule[next].atS : Infinity;
-  }
-
-  /** One step of one ship by RK4 over its model's derivatives (any model). */
-  private stepGeneric(i: number, dt: number): void {
-    const c = this.cols;
-    const y = this.states[i];
-    const n0 = y[IDX_NORTH];
-    const e0 = y[IDX_EAST];
-    const command = c.commandRad[i];
-    const rate = c.rateRadPerS[i];
-    this.curModel = this.models[i];
-    this.curRudderRad = c.rudderRad[i];
-    this.curCommandRad = command;
-    this.curRateRadPerS = rate;
-    const rk = this.solvers.get(y.length) as Rk4;
-    // If the rudder reaches its command inside this step, the ramp has a kink there: split the
-    // step at the kink so each RK4 step sees a smooth rudder (keeps 4th order; a very fast rudder
-    // then reproduces the instantaneous-rudder closed form).
-    const gap = Math.abs(command - c.rudderRad[i]);
-    const kinkS = rate === Infinity ? 0 : gap / rate;
-    if (gap > 0 && kinkS > 0 && kinkS < dt) {
-      rk.step(this.deriv, y, kinkS);
-      this.curRudderRad = command;
-      rk.step(this.deriv, y, dt - kinkS);
-      c.rudderRad[i] = command;
-    } else {
-      rk.step(this.deriv, y, dt);
-      c.rudderRad[i] = rudderAfter(c.rudderRad[i], command, rate, dt);
-    }
-    c.stepNorthM[i] = y[IDX_NORTH] - n0;
-    c.stepEastM[i] = y[IDX_EAST] - e0;
-  }
-
-  /** The position pass through an injected geodesy (Google's): LatLng objects in and out. */
-  private moveByGeodesy(geodesy: Geodesy): void {
-    const c = this.cols;
-    for (let i = 0; i < c.count; i++) {
-      const dN = c.stepNorthM[i];
-      const dE = c.stepEastM[i];
-      const d = Math.sqrt(dN * dN + dE * dE);
-      if (!(d > 0)) continue;
-      const to = geodesy.computeOffset(
-        { lat: radToDeg(c.latRad[i]), lng: radToDeg(c.lngRad[i]) },
-        d,
-        radToDeg(Math.atan2(dE, dN)),
-      );
-      c.latRad[i] = degToRad(to.lat);
-      c.lngRad[i] = wrapLngRadSafe(degToRad(to.lng));
-      c.distanceRunM[i] += d;
-    }
   }
 
   /** Read-only view of a ship's state vector (layout in ship.ts); live, not a copy. */
