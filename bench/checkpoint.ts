@@ -1,21 +1,21 @@
 /**
- * Checkpoints (sim/worldCheckpoint.ts): restoring a long run from its checkpoint against
+ * Checkpoints (sim/packed/index.ts): restoring a long run from its checkpoint against
  * re-simulating it from t = 0 (2 h and 6 h of one driven VLCC — the checkpoint's cost does not
  * grow with the run, the replay's does); a replay timeline's jump in a 6 h run (replayIndex.ts:
  * at most 5 simulated minutes re-simulated) against the same full replay; and the session
- * checkpoint of 1 000- and 5 000-ship traffic fleets, before and after packing it (benchFleet).
+ * checkpoint of 1 000- and 5 000-ship traffic fleets (benchFleet).
  * Call `benchCheckpoint()` from bench/run.ts.
  */
 import { ReplayIndex } from '../src/app/replay/replayIndex';
 import { recordedAtCheckpoint, restoredWorld, takeRunCheckpoint } from '../src/app/persist/runRestore';
-import { packCheckpoint, packedByteLength } from '../src/sim/packed/index';
-import { buildWorld, validateScenario, type Scenario } from '../src/io/scenario';
 import {
-  captureCheckpoint,
-  decodeCheckpoint,
-  encodeCheckpoint,
+  decodePackedCheckpoint,
+  encodePackedCheckpoint,
+  packCheckpoint,
+  packedByteLength,
   restoreCheckpoint,
-} from '../src/sim/worldCheckpoint';
+} from '../src/sim/packed/index';
+import { buildWorld, validateScenario, type Scenario } from '../src/io/scenario';
 import { drivenVlccFile, trafficFleetFile } from '../tests/scenarioFiles';
 import { bestCpuSecondsPerCall, type BenchRow } from './harness';
 
@@ -32,10 +32,10 @@ export function benchCheckpoint(): BenchRow[] {
     const steps = Math.round((hours * 3600) / s.dtS);
     const full = buildWorld(s);
     full.steps(steps);
-    const text = encodeCheckpoint(captureCheckpoint(full));
+    const text = encodePackedCheckpoint(packCheckpoint(full));
     const replay = bestCpuSecondsPerCall(() => buildWorld(s).steps(steps), 1, 3);
     const restore = bestCpuSecondsPerCall(
-      () => restoreCheckpoint(buildWorld(s), decodeCheckpoint(text)),
+      () => restoreCheckpoint(buildWorld(s), decodePackedCheckpoint(text)),
       20,
       3,
     );
@@ -60,12 +60,10 @@ export function benchCheckpoint(): BenchRow[] {
 }
 
 /**
- * The session checkpoint of an n-ship fleet (n − 1 traffic ships on route pilots), before (issue 13
- * as found: a diff of every pilot against a freshly built one, encoded as JSON text for
- * localStorage; restored by building the world with its pilots, then decoding) and after (packed
- * into typed arrays, handed to IndexedDB as a structured clone; restored into a world built
- * without pilots), steady state (the old capture's first call also builds n pilots to diff with),
- * against one world step.
+ * The session checkpoint of an n-ship fleet (n − 1 traffic ships on route pilots): packed into
+ * typed arrays, handed to IndexedDB as a structured clone, restored into a world built without
+ * pilots — against one world step. (The rows "before" — the unpacked checkpoint format, a diff of
+ * every pilot encoded as JSON — are gone with that format.)
  */
 function benchFleet(n: number): BenchRow[] {
   const s = traffic(n - 1);
@@ -73,17 +71,10 @@ function benchFleet(n: number): BenchRow[] {
   w.steps(200);
   const label = `checkpoint ${n.toLocaleString('en').replace(',', ' ')} ships`;
   const step = bestCpuSecondsPerCall(() => w.step(), 5, 3);
-  const text = encodeCheckpoint(captureCheckpoint(w));
-  const oldSave = bestCpuSecondsPerCall(() => encodeCheckpoint(captureCheckpoint(w)), 2, 3);
   const pack = bestCpuSecondsPerCall(() => packCheckpoint(w), 3, 3);
   const newSave = bestCpuSecondsPerCall(() => structuredClone(packCheckpoint(w)), 3, 3);
   const cp = takeRunCheckpoint(w, s, false, 0);
   const stored = structuredClone(cp);
-  const oldRestore = bestCpuSecondsPerCall(
-    () => restoreCheckpoint(buildWorld(s), decodeCheckpoint(text)),
-    1,
-    2,
-  );
   const newRestore = bestCpuSecondsPerCall(
     () => restoredWorld(stored, recordedAtCheckpoint(stored), stored.stepCount),
     1,
@@ -91,19 +82,14 @@ function benchFleet(n: number): BenchRow[] {
   );
   return [
     { name: `${label}: world step (reference)`, value: step * 1e3, unit: 'ms' },
-    { name: `${label}: save before (capture + JSON)`, value: oldSave * 1e3, unit: 'ms' },
     { name: `${label}: save after (pack)`, value: pack * 1e3, unit: 'ms' },
     { name: `${label}: save after (pack + structured clone)`, value: newSave * 1e3, unit: 'ms' },
-    { name: `${label}: save before / after`, value: oldSave / newSave, unit: '×' },
     { name: `${label}: save after / world step`, value: newSave / step, unit: '×' },
-    { name: `${label}: size before (JSON)`, value: text.length / 1e6, unit: 'M chars' },
     { name: `${label}: size after (typed arrays)`, value: packedByteLength(cp.data) / 1e6, unit: 'MB' },
-    { name: `${label}: restore before (build + decode + restore)`, value: oldRestore * 1e3, unit: 'ms' },
     {
       name: `${label}: restore after (unpack + build without pilots + restore)`,
       value: newRestore * 1e3,
       unit: 'ms',
     },
-    { name: `${label}: restore before / after`, value: oldRestore / newRestore, unit: '×' },
   ];
 }

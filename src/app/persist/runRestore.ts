@@ -1,5 +1,5 @@
 /**
- * The page's run as an exact checkpoint (sim/worldCheckpoint.ts) — what a reload, a crash or an
+ * The page's run as an exact checkpoint (sim/packed/index.ts) — what a reload, a crash or an
  * Undo restores instead of re-simulating from t = 0: the scenario the run was built from (its
  * schedules, so later scheduled commands still come), the world's state with every command
  * received so far, and the page's own autopilot (on or off, and the command you had given before
@@ -20,11 +20,10 @@ import { RoutePilot } from '../../sim/autopilot/index';
 import { isEngineOrder } from '../../sim/models/engine';
 import { degToRad, radToDeg } from '../../units/units';
 import type { World } from '../../sim/world/world';
-import { restoreCheckpoint } from '../../sim/worldCheckpoint';
 import {
   decodePackedCheckpoint,
   packCheckpoint,
-  unpackCheckpoint,
+  restoreCheckpoint,
   type PackedCheckpoint,
 } from '../../sim/packed/index';
 
@@ -92,10 +91,9 @@ export function restoredWorld(
   stepCount: number,
   options: BuildOptions = {},
 ): World {
-  const data = unpackCheckpoint(cp.data);
   const built = withoutPilots(resumeScenario(recorded, cp.scenario, stepCount), options);
   const world = buildWorld(built, options);
-  restoreCheckpoint(world, data);
+  restoreCheckpoint(world, cp.data);
   giveAtCheckpoint(world, built);
   return world;
 }
@@ -172,7 +170,7 @@ export function recordedAtCheckpoint(cp: RunCheckpoint): Scenario {
 /**
  * A stored checkpoint read back, or null if it is not one: from localStorage `data` is
  * encodePackedCheckpoint's text, from IndexedDB the packed arrays themselves (checked in full
- * when restored: unpackCheckpoint).
+ * when restored: restoreCheckpoint).
  */
 export function parseRunCheckpoint(raw: unknown): RunCheckpoint | null {
   if (typeof raw !== 'object' || raw === null) return null;

@@ -1,6 +1,6 @@
 /**
  * A replay's timeline index: the recorded run simulated once ahead on a world of its own, with an
- * exact checkpoint (sim/worldCheckpoint.ts) every REPLAY_CHECKPOINT_EVERY_S of simulated time kept
+ * exact checkpoint (sim/packed/index.ts) every REPLAY_CHECKPOINT_EVERY_S of simulated time kept
  * in memory. A jump to any time restores the nearest checkpoint at or before it into the shown
  * world and steps on from there — at most one interval of steps, whatever the run's length — and
  * gives the very bits an uninterrupted replay has at that step (tests/unit/app/replay/replayIndex.test.ts).
@@ -15,7 +15,12 @@
  */
 import { buildWorld, type BuildOptions, type Scenario } from '../../io/scenario';
 import type { World } from '../../sim/world/world';
-import { captureCheckpoint, restoreCheckpoint, type WorldCheckpoint } from '../../sim/worldCheckpoint';
+import {
+  packCheckpoint,
+  packedByteLength,
+  restoreCheckpoint,
+  type PackedCheckpoint,
+} from '../../sim/packed/index';
 
 /** Simulated time between a replay's checkpoints at first, s (a jump simulates at most this much). */
 export const REPLAY_CHECKPOINT_EVERY_S = 300;
@@ -26,17 +31,10 @@ export const REPLAY_CHECKPOINTS_MIN = 16;
 /** However small, no more than this many (a one-ship replay needs no finer index). */
 export const REPLAY_CHECKPOINTS_MAX = 96;
 
-/** A checkpoint's approximate size in memory, bytes: its typed arrays, plus objects and pilots. */
-export function checkpointBytes(cp: WorldCheckpoint): number {
-  const w = cp.world;
-  let n = 256;
-  for (const col of Object.values(w.columns)) n += col.byteLength + 64;
-  for (const y of w.states) n += y.byteLength + 96;
-  n += w.modelRevPerS.byteLength + 16 * w.engineOrders.length;
-  // pilots: their plain data, ~2 bytes a character of its JSON (Float64Arrays as their bytes)
-  n +=
-    2 * JSON.stringify(cp.pilots, (_k, v: unknown) => (v instanceof Float64Array ? v.byteLength : v)).length;
-  return n;
+/** A checkpoint's approximate size in memory, bytes: its typed arrays, plus the pilots' shapes. */
+export function checkpointBytes(cp: PackedCheckpoint): number {
+  // the shapes: ~2 bytes a character of their JSON; a few hundred for the objects and the arrays' headers
+  return 1024 + packedByteLength(cp) + 2 * JSON.stringify(cp.pilots.shapes).length;
 }
 
 export class ReplayIndex {
@@ -46,7 +44,7 @@ export class ReplayIndex {
   private every: number;
   private readonly world: World;
   /** checkpoints[k] is at step k·everySteps. */
-  private checkpoints: WorldCheckpoint[] = [];
+  private checkpoints: PackedCheckpoint[] = [];
 
   /**
    * `endS`: the replay's length, s; `options`: as the shown world was built (same geodesy);
@@ -62,7 +60,7 @@ export class ReplayIndex {
     this.world = buildWorld(scenario, options);
     this.every = Math.max(1, Math.round(everyS / scenario.dtS));
     this.endStep = Math.max(0, Math.round(endS / scenario.dtS));
-    const first = captureCheckpoint(this.world, { history: false });
+    const first = packCheckpoint(this.world, { history: false });
     this.checkpoints.push(first);
     this.maxCheckpoints = Math.max(
       2,
@@ -107,7 +105,7 @@ export class ReplayIndex {
         this.every *= 2;
         if (w.stepCount % this.every !== 0) continue;
       }
-      this.checkpoints.push(captureCheckpoint(w, { history: false }));
+      this.checkpoints.push(packCheckpoint(w, { history: false }));
     }
     return this.done;
   }

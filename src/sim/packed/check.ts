@@ -4,11 +4,9 @@
  */
 import { ENGINE_ORDERS } from '../models/engine';
 import { SHIP_COLUMN_NAMES } from '../shipColumns';
-import { CheckpointError, type PlainRecord } from '../worldCheckpoint';
+import { CheckpointError } from './checkpointError';
 import { PACKED_CHECKPOINT_VERSION, type PackedCheckpoint } from './layout';
-
-export const isPlain = (v: unknown): v is PlainRecord =>
-  v !== null && typeof v === 'object' && !Array.isArray(v) && !(v instanceof Float64Array);
+import { isPlain } from './plainData';
 
 /** `raw` as a PackedCheckpoint once checked; throws CheckpointError naming the field. */
 export function checkPacked(raw: unknown): PackedCheckpoint {

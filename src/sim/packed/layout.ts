@@ -1,5 +1,5 @@
 /**
- * The layout of a packed checkpoint (packedCheckpoint.ts has the why).
+ * The layout of a packed checkpoint (index.ts has the why).
  *
  * Layout, n ships:
  *   - columns: every ShipColumns column, n numbers each, in SHIP_COLUMN_NAMES order;
@@ -7,10 +7,9 @@
  *   - engineOrders: index into ENGINE_ORDERS; modelRevPerS as in WorldState;
  *   - history (optional): the rudder commands received as (atS, rad) pairs and the engine orders
  *     as atS + order index, each list by ship (offsets: n + 1 starts);
- *   - pilots: each pilot as its config and every own data field, walked generically as
- *     worldCheckpoint.ts does (a field added to a pilot later is kept too): the numbers go to
- *     `values` (booleans as 0/1), the structure — keys, kinds, strings — is a token list shared by
- *     every pilot of the same shape (`shapes`; ships of one kind share one), `shapeOf` says which
+ *   - pilots: each pilot as its config and every own data field, walked generically (a field
+ *     added to a pilot later is kept too): the numbers go to `values` (booleans as 0/1), the
+ *     structure — keys, kinds, strings — is a token list shared by every pilot of the same shape (`shapes`; ships of one kind share one), `shapeOf` says which
  *     (−1: no pilot).
  */
 

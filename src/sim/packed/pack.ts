@@ -2,7 +2,7 @@
 import { ENGINE_ORDERS, type EngineOrder } from '../models/engine';
 import { SHIP_COLUMN_NAMES } from '../shipColumns';
 import type { World } from '../world/world';
-import { CheckpointError } from '../worldCheckpoint';
+import { CheckpointError } from './checkpointError';
 import { PACKED_CHECKPOINT_VERSION, type PackedCheckpoint, type PackedHistory } from './layout';
 import { packPilots } from './pilotPack';
 

@@ -1,11 +1,12 @@
 /**
- * Pilots packed by a generic walk of each pilot's config and own data fields, as
- * worldCheckpoint.ts walks them (a field added to a pilot later is kept too): the numbers go to one
+ * Pilots packed by a generic walk of each pilot's config and own data fields (a field added to a
+ * pilot later is kept too): the numbers go to one
  * list (booleans as 0/1), the structure — keys, kinds, strings — to a token list shared by every
  * pilot of the same shape. pilotUnpack.ts reads them back.
  */
 import type { World } from '../world/world';
-import { CheckpointError, pilotConfig } from '../worldCheckpoint';
+import { CheckpointError } from './checkpointError';
+import { pilotConfig } from './pilotConfig';
 import type { PackedPilots, ShapeToken } from './layout';
 
 /** A growable Float64Array. */
@@ -140,8 +141,8 @@ export function packPilots(world: World): PackedPilots {
     offsets[i] = packer.values.n;
     const p = world.autopilot(i);
     if (p === null) continue;
-    // The same config as capturePilot's (worldCheckpoint.ts); every field, not a diff: no pilot is
-    // built to compare with (that costs a trial-free but real construction per ship).
+    // Every field, not a diff from a pilot just built: no pilot is built to compare with (that
+    // costs a trial-free but real construction per ship).
     shapeOf[i] = packer.add({ ...pilotConfig(p, i), fields: p });
   }
   offsets[n] = packer.values.n;

@@ -1,12 +1,7 @@
 /** A packed pilot (pilotPack.ts) back to its plain data, its shape and numbers checked as it goes. */
-import {
-  CheckpointError,
-  UNSAFE_KEYS,
-  type PilotCheckpoint,
-  type PlainData,
-  type PlainRecord,
-} from '../worldCheckpoint';
-import { isPlain } from './check';
+import { CheckpointError } from './checkpointError';
+import type { PilotCheckpoint } from './pilotConfig';
+import { UNSAFE_KEYS, isPlain, type PlainData, type PlainRecord } from './plainData';
 import type { PackedPilots, ShapeToken } from './layout';
 
 /** Rebuilds one pilot's plain data from its shape and numbers, checking both as it goes. */

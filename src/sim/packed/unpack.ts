@@ -1,17 +1,23 @@
-/** A packed checkpoint back to the WorldCheckpoint it holds (for the one restoreCheckpoint). */
+/** A packed checkpoint back to the world state and pilots it holds (what restore.ts puts into a world). */
 import { ENGINE_ORDERS, type EngineCommand, type EngineOrder } from '../models/engine';
 import type { RudderCommand } from '../ship';
 import { SHIP_COLUMN_NAMES, type ShipColumnName } from '../shipColumns';
 import type { WorldState } from '../world/world';
-import { CHECKPOINT_VERSION, type PilotCheckpoint, type WorldCheckpoint } from '../worldCheckpoint';
 import { checkPacked } from './check';
+import type { PilotCheckpoint } from './pilotConfig';
 import { unpackPilot } from './pilotUnpack';
 
+/** A checkpoint unpacked: the world's state, and per ship its pilot or null. */
+export interface UnpackedCheckpoint {
+  readonly world: WorldState;
+  readonly pilots: readonly (PilotCheckpoint | null)[];
+}
+
 /**
- * The WorldCheckpoint a packed one holds (for restoreCheckpoint), after checking every array's
+ * The world state and pilots a packed checkpoint holds, as copies, after checking every array's
  * kind and length — it may come from storage; throws CheckpointError naming what is wrong.
  */
-export function unpackCheckpoint(raw: unknown): WorldCheckpoint {
+export function unpackCheckpoint(raw: unknown): UnpackedCheckpoint {
   const p = checkPacked(raw);
   const n = p.shipCount;
   const columns = {} as Record<ShipColumnName, Float64Array>;
@@ -49,5 +55,5 @@ export function unpackCheckpoint(raw: unknown): WorldCheckpoint {
     modelRevPerS: p.modelRevPerS.slice(),
     ...(history ? { history } : {}),
   };
-  return { version: CHECKPOINT_VERSION, world, pilots };
+  return { world, pilots };
 }

@@ -13,8 +13,11 @@ import { loadSession, saveSession } from '../../../../src/app/persist/session';
 import { buildWorld, recordedScenario, validateScenario, type Scenario } from '../../../../src/io/scenario';
 import { degToRad } from '../../../../src/units/units';
 import type { World } from '../../../../src/sim/world/world';
-import type { PackedCheckpoint } from '../../../../src/sim/packed/index';
-import { captureCheckpoint, encodeCheckpoint } from '../../../../src/sim/worldCheckpoint';
+import {
+  encodePackedCheckpoint,
+  packCheckpoint,
+  type PackedCheckpoint,
+} from '../../../../src/sim/packed/index';
 import { memoryStorage } from '../../helpers';
 import { vlccFileShip } from '../../../scenarioFiles';
 
@@ -90,7 +93,7 @@ describe('restoring the page run from a checkpoint', () => {
     const b = restoredWorld(cp, recordedAtCheckpoint(cp), 1500);
     expect(b.shipCount).toBe(41);
     expect(b.autopilot(5)).not.toBeNull();
-    const bits = (w: World) => encodeCheckpoint(captureCheckpoint(w));
+    const bits = (w: World) => encodePackedCheckpoint(packCheckpoint(w));
     expect(bits(b)).toBe(bits(a));
     drive(a, 6000);
     drive(b, 6000);

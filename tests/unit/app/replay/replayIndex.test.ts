@@ -9,7 +9,8 @@ import {
 } from '../../../../src/app/replay/replayIndex';
 import { buildWorld, validateScenario } from '../../../../src/io/scenario';
 import type { World } from '../../../../src/sim/world/world';
-import { captureCheckpoint, encodeCheckpoint } from '../../../../src/sim/worldCheckpoint';
+import { encodePackedCheckpoint, packCheckpoint } from '../../../../src/sim/packed/index';
+import { SHIP_COLUMN_NAMES } from '../../../../src/sim/shipColumns';
 import { KVLCC2_SHIP, NOMOTO_SHIP, WIND_AND_CURRENT } from '../record/recordingScenario';
 
 const END_S = 1200;
@@ -41,7 +42,7 @@ const scenario = validateScenario({
 });
 
 /** The run state's bits (histories aside: a replay's follow from its schedule). */
-const bits = (w: World) => encodeCheckpoint(captureCheckpoint(w, { history: false }));
+const bits = (w: World) => encodePackedCheckpoint(packCheckpoint(w, { history: false }));
 
 /** An uninterrupted run's bits at each of `steps`. */
 function reference(steps: readonly number[]): Map<number, string> {
@@ -131,8 +132,9 @@ describe('ReplayIndex', () => {
       })),
     });
     const big = new ReplayIndex(fleet, 10);
-    const cp = checkpointBytes(captureCheckpoint(buildWorld(fleet), { history: false }));
-    expect(cp).toBeGreaterThan(3000 * 300);
+    const cp = checkpointBytes(packCheckpoint(buildWorld(fleet), { history: false }));
+    // At least every column and state vector (4 numbers) of every ship.
+    expect(cp).toBeGreaterThan(3000 * (SHIP_COLUMN_NAMES.length + 4) * 8);
     expect(big.maxCheckpoints).toBe(
       Math.max(REPLAY_CHECKPOINTS_MIN, Math.floor(REPLAY_CHECKPOINT_BUDGET_BYTES / cp)),
     );

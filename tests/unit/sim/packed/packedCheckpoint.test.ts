@@ -5,10 +5,10 @@ import {
   encodePackedCheckpoint,
   packCheckpoint,
   packedByteLength,
+  restoreCheckpoint,
   unpackCheckpoint,
   type PackedCheckpoint,
 } from '../../../../src/sim/packed/index';
-import { captureCheckpoint, encodeCheckpoint, restoreCheckpoint } from '../../../../src/sim/worldCheckpoint';
 import type { World } from '../../../../src/sim/world/world';
 import { trafficFleetFile } from '../../../scenarioFiles';
 
@@ -21,7 +21,7 @@ const traffic = (count: number): Scenario =>
     }),
   );
 
-const bits = (w: World) => encodeCheckpoint(captureCheckpoint(w));
+const bits = (w: World) => encodePackedCheckpoint(packCheckpoint(w));
 
 describe('packed checkpoints', () => {
   it('a traffic fleet on route pilots: a few typed arrays and one shared shape, restored exactly', () => {
@@ -38,7 +38,7 @@ describe('packed checkpoints', () => {
     expect(Array.from(p.history!.engineAtS)).toEqual([3]);
     expect(packedByteLength(p)).toBeGreaterThan(p.pilots.values.byteLength);
     const b = buildWorld(s);
-    restoreCheckpoint(b, unpackCheckpoint(structuredClone(p)));
+    restoreCheckpoint(b, structuredClone(p));
     expect(bits(b)).toBe(bits(a));
     a.steps(400);
     b.steps(400);

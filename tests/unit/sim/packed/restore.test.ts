@@ -1,31 +1,27 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { ScenarioError, buildWorld, validateScenario, type Scenario } from '../../../src/io/scenario';
-import { attachAutopilot } from '../../../src/sim/autopilot/index';
-import { ENGINE_ORDERS, ENGINE_ORDER_FRACTION, type EngineOrder } from '../../../src/sim/models/engine';
-import { SHIP_COLUMN_NAMES, ShipColumns } from '../../../src/sim/shipColumns';
-import type { World } from '../../../src/sim/world/world';
+import { ScenarioError, buildWorld, validateScenario, type Scenario } from '../../../../src/io/scenario';
+import { attachAutopilot } from '../../../../src/sim/autopilot/index';
+import { ENGINE_ORDERS, ENGINE_ORDER_FRACTION, type EngineOrder } from '../../../../src/sim/models/engine';
+import { SHIP_COLUMN_NAMES, ShipColumns } from '../../../../src/sim/shipColumns';
+import type { World } from '../../../../src/sim/world/world';
+import { degToRad } from '../../../../src/units/units';
 import {
   CheckpointError,
-  captureCheckpoint,
-  decodeCheckpoint,
-  encodeCheckpoint,
-  restoreCheckpoint,
-} from '../../../src/sim/worldCheckpoint';
-import { degToRad } from '../../../src/units/units';
-import {
   decodePackedCheckpoint,
   encodePackedCheckpoint,
   packCheckpoint,
+  restoreCheckpoint,
   unpackCheckpoint,
-} from '../../../src/sim/packed/index';
+  type PackedCheckpoint,
+} from '../../../../src/sim/packed/index';
 
 type ArbValue<A> = A extends fc.Arbitrary<infer T> ? T : never;
 
 const AHEAD = ENGINE_ORDERS.filter((o) => ENGINE_ORDER_FRACTION[o] >= 0) as EngineOrder[];
 
 /** Every bit of the run state that matters: each state vector, column and pilot, as exact text. */
-const bits = (w: World, history = true) => encodeCheckpoint(captureCheckpoint(w, { history }));
+const bits = (w: World, history = true) => encodePackedCheckpoint(packCheckpoint(w, { history }));
 
 /** Same Float64 bits, element by element (NaN equal to NaN, 0 and −0 told apart). */
 function expectSameBits(a: World, b: World, history = true): void {
@@ -192,7 +188,7 @@ const liveArb = (maxStep: number): fc.Arbitrary<Live[]> =>
     { maxLength: 8 },
   );
 
-describe('world checkpoints', () => {
+describe('restoring a packed checkpoint', () => {
   it('every ShipColumns column is in the checkpoint', () => {
     const c = new ShipColumns();
     c.add();
@@ -221,18 +217,15 @@ describe('world checkpoints', () => {
             throw e;
           }
           runOn(a, live, before);
-          const text = encodeCheckpoint(captureCheckpoint(a));
-          // Packed (what the page stores): as IndexedDB keeps it (a structured clone), and as JSON.
+          // As the page stores it: as IndexedDB keeps it (a structured clone), and as JSON.
           const packed = structuredClone(packCheckpoint(a));
           const packedText = encodePackedCheckpoint(packCheckpoint(a));
           runOn(a, live, after);
           const b = buildWorld(scenario);
-          restoreCheckpoint(b, decodeCheckpoint(text));
+          restoreCheckpoint(b, packed);
           const c = buildWorld(scenario);
-          restoreCheckpoint(c, unpackCheckpoint(packed));
-          const d = buildWorld(scenario);
-          restoreCheckpoint(d, unpackCheckpoint(decodePackedCheckpoint(packedText)));
-          for (const w of [b, c, d]) {
+          restoreCheckpoint(c, decodePackedCheckpoint(packedText));
+          for (const w of [b, c]) {
             expect(w.stepCount).toBe(before);
             runOn(w, live, after);
             expectSameBits(a, w);
@@ -280,9 +273,10 @@ describe('world checkpoints', () => {
     });
     const a = buildWorld(scenario);
     a.steps(Math.round(900 / 0.05));
-    const cp = decodeCheckpoint(encodeCheckpoint(captureCheckpoint(a)));
-    expect(cp.pilots[0]?.kind).toBe('route');
-    const passed = (cp.pilots[0]?.fields.guidance as { passed: number[] }).passed;
+    const cp = decodePackedCheckpoint(encodePackedCheckpoint(packCheckpoint(a)));
+    const pilot = unpackCheckpoint(cp).pilots[0];
+    expect(pilot?.kind).toBe('route');
+    const passed = (pilot?.fields.guidance as { passed: number[] }).passed;
     expect(passed.length).toBeGreaterThan(0);
     a.steps(Math.round(900 / 0.05));
     const b = buildWorld(scenario);
@@ -298,10 +292,10 @@ describe('world checkpoints', () => {
     const live: Live[] = [{ step: 200, ship: 0, kind: 'heading', deg: 30 }];
     const a = buildWorld(scenario);
     runOn(a, live, 200);
-    const cp = encodeCheckpoint(captureCheckpoint(a));
+    const cp = encodePackedCheckpoint(packCheckpoint(a));
     runOn(a, live, 600);
     const b = buildWorld(scenario);
-    restoreCheckpoint(b, decodeCheckpoint(cp));
+    restoreCheckpoint(b, decodePackedCheckpoint(cp));
     runOn(b, live, 600);
     expect(a.autopilot(0)).not.toBeNull();
     expectSameBits(a, b);
@@ -332,7 +326,7 @@ describe('world checkpoints', () => {
     const a = buildWorld(scenario);
     a.steps(600);
     const b = buildWorld(scenario);
-    restoreCheckpoint(b, captureCheckpoint(a, { history: false }));
+    restoreCheckpoint(b, packCheckpoint(a, { history: false }));
     expect(b.commandHistory(0)).toEqual([{ atS: 10, rad: degToRad(20) }]);
     a.steps(600);
     b.steps(600);
@@ -344,16 +338,17 @@ describe('world checkpoints', () => {
     const two = buildWorld(
       toScenario({ dtS: 0.05, wind: null, current: null, ships: [shipOf(false), shipOf(true)] }),
     );
-    expect(() => restoreCheckpoint(two, captureCheckpoint(one))).toThrow(/1 ships, the world 2/);
+    expect(() => restoreCheckpoint(two, packCheckpoint(one))).toThrow(/1 ships, the world 2/);
     const mmg = buildWorld(toScenario({ dtS: 0.05, wind: null, current: null, ships: [shipOf(true)] }));
-    expect(() => restoreCheckpoint(mmg, captureCheckpoint(one))).toThrow(CheckpointError);
-    expect(() => decodeCheckpoint('{')).toThrow(/not a checkpoint/);
-    expect(() => decodeCheckpoint('{"version":1}')).toThrow(/checkpoint world: must be an object/);
-    const text = encodeCheckpoint(captureCheckpoint(one)).replace(
-      '"latRad":{"$f64":"',
-      '"latRad":{"$f64":"!',
+    expect(() => restoreCheckpoint(mmg, packCheckpoint(one))).toThrow(CheckpointError);
+    expect(() => decodePackedCheckpoint('{')).toThrow(/not a checkpoint/);
+    expect(() => decodePackedCheckpoint('{"version":2}')).toThrow(/checkpoint dtS: must be a number/);
+    const text = encodePackedCheckpoint(packCheckpoint(one)).replace(
+      '"columns":{"$f64":"',
+      '"columns":{"$f64":"!',
     );
-    expect(() => decodeCheckpoint(text)).toThrow(/base64/);
+    expect(text).toContain('"columns":{"$f64":"!');
+    expect(() => decodePackedCheckpoint(text)).toThrow(/base64/);
   });
 
   it('restores only a pilot’s own known fields: a crafted __proto__ or constructor key reaches no prototype', () => {
@@ -361,15 +356,23 @@ describe('world checkpoints', () => {
     const scenario = toScenario({ dtS: 0.05, wind: null, current: null, ships: [ship] });
     const a = buildWorld(scenario);
     a.steps(300);
-    const crafted = encodeCheckpoint(captureCheckpoint(a)).replace(
-      '"fields":{',
-      // Three __proto__ deep from a HeadingPilot is Object.prototype.
-      '"fields":{"__proto__":{"__proto__":{"__proto__":{"polluted":1}},"beforeStep":2},' +
-        '"constructor":{"prototype":{"polluted":3}},"prototype":{"polluted":4},"notAField":5,',
+    const p = packCheckpoint(a);
+    const tokens = [...p.pilots.shapes[0]];
+    const at = tokens.indexOf('fields') + 2; // after "fields", "{"
+    // Strings live in the shape, so no number moves. Three __proto__ deep from a HeadingPilot is
+    // Object.prototype: {"__proto__": {"__proto__": {"__proto__": {"polluted": "1"}}, "beforeStep": "2"},
+    // "constructor": {"prototype": {"polluted": "3"}}, "prototype": {"polluted": "4"}, "notAField": "5"}.
+    // prettier-ignore
+    tokens.splice(at, 0,
+      '__proto__', '{', '__proto__', '{', '__proto__', '{', 'polluted', 's', '1', '}', '}', 'beforeStep', 's', '2', '}',
+      'constructor', '{', 'prototype', '{', 'polluted', 's', '3', '}', '}',
+      'prototype', '{', 'polluted', 's', '4', '}',
+      'notAField', 's', '5',
     );
+    const crafted = encodePackedCheckpoint({ ...p, pilots: { ...p.pilots, shapes: [tokens] } });
     expect(crafted).toContain('"__proto__"');
     const b = buildWorld(scenario);
-    restoreCheckpoint(b, decodeCheckpoint(crafted));
+    restoreCheckpoint(b, decodePackedCheckpoint(crafted));
     const pilot = b.autopilot(0)!;
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
     expect(Object.getPrototypeOf(pilot)).toBe(Object.getPrototypeOf(a.autopilot(0)));
@@ -407,12 +410,13 @@ describe('world checkpoints', () => {
       '}',
     );
     const crafted = { ...p, pilots: { ...p.pilots, shapes: [tokens] } };
-    const back = unpackCheckpoint(decodePackedCheckpoint(encodePackedCheckpoint(crafted)));
+    const stored = decodePackedCheckpoint(encodePackedCheckpoint(crafted));
+    const back = unpackCheckpoint(stored);
     // Not assigned (that would set the record's prototype): left out.
     expect(Object.getPrototypeOf(back.pilots[0]!.fields)).toBe(Object.prototype);
     expect(Object.hasOwn(back.pilots[0]!.fields, '__proto__')).toBe(false);
     const b = buildWorld(scenario);
-    restoreCheckpoint(b, back);
+    restoreCheckpoint(b, stored);
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
     expect(Object.getPrototypeOf(b.autopilot(0))).toBe(Object.getPrototypeOf(a.autopilot(0)));
     a.steps(300);
@@ -422,11 +426,13 @@ describe('world checkpoints', () => {
 
   it('keeps the numbers JSON cannot hold: NaN, ±Infinity and −0', () => {
     const w = buildWorld(toScenario({ dtS: 0.05, wind: null, current: null, ships: [shipOf(false)] }));
-    const cp = captureCheckpoint(w);
-    (cp.world.states[0] as Float64Array)[3] = -0;
-    const back = decodeCheckpoint(encodeCheckpoint(cp));
-    expect(Object.is(back.world.states[0][3], -0)).toBe(true);
-    expect(back.world.columns.nextCommandAtS[0]).toBe(Infinity);
+    const cp: PackedCheckpoint = { ...packCheckpoint(w), dtS: -0 };
+    cp.states[3] = -0;
+    const back = decodePackedCheckpoint(encodePackedCheckpoint(cp));
+    expect(Object.is(back.dtS, -0)).toBe(true);
+    expect(Object.is(back.states[3], -0)).toBe(true);
+    expect(back.columns[SHIP_COLUMN_NAMES.indexOf('nextCommandAtS')]).toBe(Infinity);
+    expect(back.modelRevPerS[0]).toBeNaN();
   });
 });
 
