@@ -6,7 +6,7 @@
  * scenario `speedKn` is its Full Ahead speed (the speed it starts at):
  *   - MMG ships: propeller revolutions n = fraction × n_full, n_full the revolutions that hold
  *     `speedKn` on a straight course (sim/models/mmg.ts solvePropRevs). The actual revolutions follow
- *     the ordered ones at a limited rate (like the rudder): from stop to full in ENGINE_RAMP_S.
+ *     the ordered ones at a limited rate (propellerRevs.ts): from stop to full in ENGINE_RAMP_S.
  *   - Nomoto ships: commanded speed U_c = fraction × U_full, reached with a first-order response
  *     U̇ = (U_c − U)/T_U, T_U = T′_U·L/U_full; K = K′U/L and T = T′L/U follow the actual U.
  * Speed is about proportional to revolutions for a displacement ship in steady motion (thrust

@@ -6,7 +6,8 @@
  * per derivative or per-ship objects:
  *   - the rudder ramp (sim/models/rudder.ts `rudderAfter`) is evaluated once per RK4 stage time
  *     (τ = 0, h/2, h) instead of in each of the four derivative calls, and not at all when the
- *     rudder stands at its command; a step in which the ramp ends is split there (as World does);
+ *     rudder stands at its command; a step in which the ramp ends is split there (as the generic
+ *     kernel, sim/world/systems/modelKernel.ts, does);
  *   - T·ṙ + r = K·δ, ṅ = U cos ψ, ė = U sin ψ, ψ̇ = r are integrated by classical RK4 in locals;
  *   - the step's north/east displacement is left in the step columns for the world's position
  *     pass on the sphere (geo/spherical.ts `offsetAllRad`).
