@@ -83,7 +83,7 @@ export class ShipColumns {
   }
 }
 
-/** Every per-ship column of ShipColumns (what a checkpoint copies: sim/worldCheckpoint.ts). */
+/** Every per-ship column of ShipColumns (what a checkpoint copies: sim/packed/). */
 export const SHIP_COLUMN_NAMES = [
   'latRad',
   'lngRad',

@@ -1,6 +1,6 @@
 /**
  * Reload restores the run in constant time (issue 13.2): the page saves an exact checkpoint with
- * the run (sim/worldCheckpoint.ts), so a reload builds the world and puts it into that state
+ * the run (sim/packed/), so a reload builds the world and puts it into that state
  * instead of re-simulating from t = 0. Two run lengths (2 h and 6 h simulated): the old replay
  * grows with the length, the checkpoint restore does not; both give the same bits. And the
  * page's own autopilot (mode, route, inner state) comes back with the run.

@@ -1,5 +1,5 @@
 /**
- * Nomoto K′/T′ fitted to the own ship's recorded run (pure: no DOM). Calls sim/identify.ts
+ * Nomoto K′/T′ fitted to the own ship's recorded run (pure: no DOM). Calls sim/models/identify.ts
  * (`identifyKT`, the CLI's --identify) on the record (t, ψ, r, δ every step), with the approach
  * speed (the first sample's) as U for K′ = K·L/U and T′ = T·U/L, and builds the overlay: the
  * fitted K-T response (simulateKt, driven by the recorded rudder) as heading vs time and as a

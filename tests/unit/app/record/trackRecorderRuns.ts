@@ -1,7 +1,7 @@
 /**
  * The runs tests/unit/app/record/trackRecorder.test.ts compares with fixtures/trackRecorder-*.txt: the
  * CSV and note() each gives through a TrackRecorder. The fixtures were written by
- * `npx tsx tests/unit/app/trackRecorderRuns.ts --write` with the recorder of commit f943114 (rows
+ * `npx tsx tests/unit/app/record/trackRecorderRuns.ts --write` with the recorder of commit f943114 (rows
  * kept as strings), before it stored rows as compact columns — so they prove the new storage
  * exports the very bytes the old one did, including thinning, late-added ships, a restart at
  * an odd step, the over-ground columns, wrapped headings and longitudes, and names that must
