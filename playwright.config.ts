@@ -13,8 +13,12 @@ const executablePath = process.env.CHROMIUM_PATH ?? (existsSync(debianChromium) 
 export default defineConfig({
   testDir: 'tests/e2e',
   outputDir: 'test-results/e2e-artifacts',
-  workers: 1,
-  fullyParallel: false,
+  // Two workers on a 2-core machine (Playwright's default would be one), every test on its own:
+  // each has its own browser context (its own localStorage and IndexedDB) and the shared
+  // resources (the bridge's ports, scenario files) are per test. A spec whose tests must not run
+  // beside each other says so with test.describe.configure. MTS_E2E_WORKERS overrides the count.
+  workers: Number(process.env.MTS_E2E_WORKERS ?? 2),
+  fullyParallel: true,
   retries: 0,
   timeout: 60_000,
   expect: { timeout: 10_000 },

@@ -18,7 +18,8 @@ test.describe('autopilot on the page', () => {
     await openApp(page);
     await fill(page, 'Rudder command (°)', 10);
     await page.getByRole('button', { name: 'Start' }).click();
-    await page.getByLabel('Time acceleration').selectOption('10');
+    // ×50: only a steady turn by 90 s is asked for, not where exactly it pauses.
+    await page.getByLabel('Time acceleration').selectOption('50');
     await expect(status(page)).toHaveText('Off: your rudder command steers.');
     await waitForSimTime(page, 90);
     // Paused, so the heading it engages on is the one we read.

@@ -130,7 +130,8 @@ test.describe('environment and engine telegraph in the page', () => {
     // Nomoto (the form's default): no astern.
     await expect(orders(page).getByRole('button', { name: 'Full Astern', exact: true })).toBeDisabled();
     await page.getByRole('button', { name: 'Start' }).click();
-    await page.getByLabel('Time acceleration').selectOption('10');
+    // ×50: the speeds are read after 2 min of each order, give or take a few seconds.
+    await page.getByLabel('Time acceleration').selectOption('50');
     await waitForSimTime(page, 5);
     await expect(telegraphStatus(page)).toHaveText('Ordered: Full Ahead');
     await pressKey(page, 's');

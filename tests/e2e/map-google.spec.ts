@@ -10,6 +10,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 
+import { nextFrames } from './page-helpers';
 import { openWithGoogleStandIn, serveGoogleStandIn } from './support/google-stand-in-route';
 
 const textbox = (page: Page, name: string) => page.getByRole('textbox', { name, exact: true });
@@ -93,7 +94,7 @@ test('stand-in Google Maps: key from the settings panel, chosen map type, click 
     const s = window.__mts.snapshot()!.ships[0];
     window.__mts.map().setView({ lat: s.latDeg, lng: s.lngDeg }, 15);
   });
-  await page.waitForTimeout(300);
+  await nextFrames(page, 2); // drawn at the new view
   await page.locator('#map').screenshot({ path: 'test-results/screens/google-stand-in-running.png' });
 });
 

@@ -7,6 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 
 import { analysePng, isLand, isSea, setView, toPixel, waitForLand, type View } from './map-helpers';
+import { mapAnimationDone, nextFrames } from './page-helpers';
 import { shipColor } from '../../src/style/palette';
 
 /** Ship 0's colour, from the palette the map and charts share. */
@@ -158,7 +159,8 @@ test('the arrow keys do not pan the offline map (they steer the ship)', async ({
   await page.locator(MAP).click({ position: { x: 300, y: 300 } });
   for (const k of ['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'ArrowLeft'])
     await page.keyboard.press(k);
-  await page.waitForTimeout(300);
+  // A keyboard pan would be animated over 0.25 s: 20 frames are at least 1/3 s.
+  await nextFrames(page, 20);
   expect(await labels()).toBe(before);
 });
 
@@ -186,7 +188,7 @@ test('the ship is drawn to scale when zoomed in, as a symbol when zoomed out, an
   });
   await page.getByLabel('Follow ship').check();
   await setView(page, { ...ship, zoom: 15 });
-  await page.waitForTimeout(500);
+  await mapAnimationDone(page);
   const box = (await page.locator(MAP).boundingBox())!;
   const c = { x: Math.round(box.width / 2), y: Math.round(box.height / 2) };
   const zoomedIn = await mapShot(page, 'offline-ship-hull');
@@ -198,7 +200,7 @@ test('the ship is drawn to scale when zoomed in, as a symbol when zoomed out, an
   expect(hull.counted).toBeGreaterThan(300);
 
   await setView(page, { ...ship, zoom: 6 });
-  await page.waitForTimeout(500);
+  await mapAnimationDone(page);
   const zoomedOut = await mapShot(page, 'offline-ship-symbol');
   const sym = await analysePng(page, zoomedOut.png, [], {
     rgb: SHIP0_RGB,
@@ -266,11 +268,11 @@ test('the trail is drawn along its whole path (trail canvas), and again after a 
   expect(during.transform).toContain('scale(2)');
 });
 
-/** A screenshot of the map once two taken 150 ms apart are the same (animations over). */
+/** A screenshot of the map once two taken ≥ 9 frames (150 ms) apart are the same (animations over). */
 async function stillMapShot(page: Page, name: string): Promise<{ png: Buffer; w: number; h: number }> {
   let shot = await mapShot(page, name);
   for (let i = 0; i < 20; i++) {
-    await page.waitForTimeout(150);
+    await nextFrames(page, 9);
     const next = await mapShot(page, name);
     if (next.png.equals(shot.png)) return next;
     shot = next;

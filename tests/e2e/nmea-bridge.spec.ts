@@ -105,13 +105,12 @@ test('the page streams the own ship to a plotter through the real bridge; kill a
   await page.getByLabel('Time acceleration').selectOption('10');
   await waitForSimTime(page, 20);
 
-  // Simulated time drives the sentences: over a 3 s wall window the RMCs' simulated time advances
-  // as the page's own run does (×10 here, less when a loaded machine slows the frames — the ratio
-  // to the page's own clock holds either way; a wall-clock scheduler would give ~0.1).
+  // Simulated time drives the sentences: over a window of 30 s of the page's simulated time (3 s
+  // of wall time at ×10, longer when a loaded machine slows the frames) the RMCs' simulated time
+  // advances as the page's own run does — a wall-clock scheduler would give ~0.1 of it.
   const pageFromS = (await snapshot(page)).tS;
   const from = tcp.lines.length;
-  await page.waitForTimeout(3000);
-  const pageToS = (await snapshot(page)).tS;
+  const pageToS = (await waitForSimTime(page, pageFromS + 30)).tS;
   const window = tcp.lines.slice(from).filter((r) => r.line.startsWith('$GPRMC'));
   const first = window[0];
   const last = window.at(-1)!;
@@ -128,9 +127,10 @@ test('the page streams the own ship to a plotter through the real bridge; kill a
   // Paused: the last RMC and HDT against the page's own ship.
   await page.getByRole('button', { name: 'Pause' }).click();
   const s = await snapshot(page);
-  await page.waitForTimeout(500); // the last frame's sentences are on their way
-  const rmcs = tcp.lines.filter((r) => r.line.startsWith('$GPRMC'));
-  const rmc = parseRmc(rmcs.at(-1)!.line);
+  // The last frame's sentences are on their way through the bridge: wait for its RMC to arrive.
+  const lastRmc = () => parseRmc(tcp.lines.filter((r) => r.line.startsWith('$GPRMC')).at(-1)!.line);
+  await expect.poll(() => s.tS - lastRmc().tS).toBeLessThan(1.5);
+  const rmc = lastRmc();
   const hdt = tcp.lines.filter((r) => r.line.startsWith('$HEHDT')).at(-1)!.line;
   const own = s.ships[0];
   expect(Number(hdt.split(',')[1])).toBeCloseTo(own.headingDeg, 1);

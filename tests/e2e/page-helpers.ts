@@ -47,3 +47,33 @@ export function readout(page: Page, label: string) {
 export async function readoutNumber(page: Page, label: string): Promise<number> {
   return Number(await readout(page, label).textContent());
 }
+
+/**
+ * Waits until the page has drawn `n` more animation frames. The loop, the gamepad poll and the map
+ * all work per frame: "nothing changed over n frames" holds however slow a loaded machine makes
+ * them, where a fixed sleep may see no frame at all.
+ */
+export async function nextFrames(page: Page, n: number): Promise<void> {
+  await page.evaluate(
+    (n) =>
+      new Promise<void>((done) => {
+        let left = n;
+        const tick = () => (--left <= 0 ? done() : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    n,
+  );
+}
+
+/**
+ * Waits until the map has finished animating a zoom or pan, then for it to draw twice. Leaflet
+ * starts the animation in the frame after setView/fitBounds and marks its map pane while it runs
+ * (~0.25 s).
+ */
+export async function mapAnimationDone(page: Page): Promise<void> {
+  await nextFrames(page, 1);
+  await expect(
+    page.locator('#map .leaflet-map-pane.leaflet-zoom-anim, #map .leaflet-map-pane.leaflet-pan-anim'),
+  ).toHaveCount(0);
+  await nextFrames(page, 2);
+}

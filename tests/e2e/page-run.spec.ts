@@ -1,5 +1,14 @@
 import { expect, test } from '@playwright/test';
-import { field, fill, openApp, readout, readoutNumber, snapshot, waitForSimTime } from './page-helpers';
+import {
+  field,
+  fill,
+  nextFrames,
+  openApp,
+  readout,
+  readoutNumber,
+  snapshot,
+  waitForSimTime,
+} from './page-helpers';
 
 test.describe('the simulator page (offline map)', () => {
   test('a click on the map sets the start; a click while running changes nothing', async ({ page }) => {
@@ -83,7 +92,7 @@ test.describe('the simulator page (offline map)', () => {
     // Pause holds time; Resume goes on; Reset clears.
     await page.getByRole('button', { name: 'Pause' }).click();
     const tPaused = (await snapshot(page)).tS;
-    await page.waitForTimeout(500);
+    await nextFrames(page, 30);
     expect((await snapshot(page)).tS).toBe(tPaused);
     await page.getByRole('button', { name: 'Resume' }).click();
     await waitForSimTime(page, tPaused + 2);
@@ -269,7 +278,10 @@ test.describe('the simulator page (offline map)', () => {
     await waitForSimTime(page, 160);
     await page.getByRole('button', { name: 'Pause' }).click();
     const before = await snapshot(page);
-    await page.waitForTimeout(2300); // the session is saved every 2 s
+    // The session is saved every 2 s: wait until the paused run's checkpoint is written.
+    await expect
+      .poll(() => page.evaluate(() => window.__mts.sessionSave().writtenStepCount), { timeout: 60_000 })
+      .toBe(before.stepCount);
     await page.reload();
     await expect(page.getByRole('status').filter({ hasText: 'Restored your run' })).toBeVisible();
     await expect(field(page, 'T′')).toHaveValue('5.8');

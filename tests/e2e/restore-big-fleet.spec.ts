@@ -12,6 +12,13 @@ import { reloadAndRestore } from './support/restore';
 import { loadScenario } from './support/scenarioFile';
 import type { WorldSnapshot } from '../../src/sim/ship';
 
+declare global {
+  interface Window {
+    /** localStorage writes of the page's session (counted by the test's init script). */
+    __sessionSaves: number;
+  }
+}
+
 /** An own ship and 4 999 generated traffic ships on a lane in the open Bay of Bengal. */
 const FLEET = {
   version: 1,
@@ -126,10 +133,16 @@ test('IndexedDB refusing the write (quota): the page says so once and keeps the 
   page,
 }) => {
   test.setTimeout(180_000);
-  // As a full disk does: every put throws QuotaExceededError.
+  // As a full disk does: every put throws QuotaExceededError. And the session's saves counted.
   await page.addInitScript(() => {
     IDBObjectStore.prototype.put = function () {
       throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+    };
+    const setItem = Storage.prototype.setItem;
+    window.__sessionSaves = 0;
+    Storage.prototype.setItem = function (key: string, value: string) {
+      if (key === 'mts.session.v1') window.__sessionSaves++;
+      return setItem.call(this, key, value);
     };
   });
   await openApp(page);
@@ -141,9 +154,10 @@ test('IndexedDB refusing the write (quota): the page says so once and keeps the 
   );
   const before = await pauseKeptInLocalStorage(page, 40);
   expect(await page.evaluate(() => window.__mts.sessionSave().where)).toBe('localStorage');
-  // Said once: later saves (every 2 s) say nothing more.
+  // Said once: later saves (every 2 s) say nothing more — two of them here.
   await page.evaluate(() => (document.getElementById('error-banner')!.textContent = ''));
-  await page.waitForTimeout(4500);
+  const saves = await page.evaluate(() => window.__sessionSaves);
+  await page.waitForFunction((n) => window.__sessionSaves >= n + 2, saves, { timeout: 30_000 });
   await expect(page.locator('#error-banner')).toHaveText('');
   const info = await reloadAndRestore(page);
   expect(info.fromCheckpoint).toBe(true);

@@ -7,7 +7,7 @@
  */
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { fillHandyShip, openApp, snapshot, waitForSimTime } from './page-helpers';
+import { fillHandyShip, nextFrames, openApp, snapshot, waitForSimTime } from './page-helpers';
 import { reloadAndRestore } from './support/restore';
 
 const KEY = 'mts.session.v1';
@@ -134,11 +134,12 @@ test('the own autopilot comes back with the run: its route, where it was on it, 
   await expect(page.getByRole('button', { name: 'Resume' })).toBeVisible();
   const before = await snapshot(page);
   await expect(status(page)).toContainText('Route: to waypoint 1 of 2');
-  // The panel refreshes every 250 ms: read it once it shows the paused state (it stops changing).
+  // The panel refreshes every 250 ms: read it once it shows the paused state (it stops changing
+  // over 18 frames, at least 300 ms).
   await expect
     .poll(async () => {
       const t = await status(page).textContent();
-      await page.waitForTimeout(300);
+      await nextFrames(page, 18);
       return t === (await status(page).textContent());
     })
     .toBe(true);

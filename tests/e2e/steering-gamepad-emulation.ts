@@ -4,6 +4,7 @@
  * property (new GamepadEvent(...) refuses a fake pad). Pads are plain objects the test mutates.
  */
 import { expect, type Locator, type Page } from '@playwright/test';
+import { nextFrames } from './page-helpers';
 
 export interface FakePadSpec {
   readonly index: number;
@@ -100,9 +101,9 @@ export async function setButton(page: Page, index: number, button: number, press
 /** Press and release, leaving a few frames in between so the per-frame poll sees both. */
 export async function tapButton(page: Page, index: number, button: number): Promise<void> {
   await setButton(page, index, button, true);
-  await page.waitForTimeout(120);
+  await nextFrames(page, 3);
   await setButton(page, index, button, false);
-  await page.waitForTimeout(120);
+  await nextFrames(page, 3);
 }
 
 // ---------- reading the page ----------

@@ -1,4 +1,5 @@
 import { expect, test } from '@playwright/test';
+import { nextFrames } from './page-helpers';
 
 import {
   G29_ID,
@@ -45,7 +46,7 @@ test.describe('standard-mapping joystick', () => {
     await expectCommand(page, -30);
     await tapButton(page, 0, 0); // A: midships
     await expectCommand(page, 0);
-    await page.waitForTimeout(200);
+    await nextFrames(page, 12);
     await expectCommand(page, 0); // the stick has not moved: the midships command stays
     await setAxis(page, 0, 0, 0);
     // The command was 0 already: wait until a poll has seen the stick centred, or that poll could
@@ -78,7 +79,7 @@ test.describe('standard-mapping joystick', () => {
     const held = Number(await panelCommand(page).textContent());
     expect(held).toBeGreaterThan(4); // ~10° after 0.5 s at 20 °/s (frame timing makes it inexact)
     expect(held).toBeLessThan(20);
-    await page.waitForTimeout(300);
+    await nextFrames(page, 18);
     await expectCommand(page, held);
     await setButton(page, 0, 14, true); // d-pad left held: to port at the rate
     await expect.poll(async () => Number(await panelCommand(page).textContent())).toBeLessThan(held - 2);
@@ -102,7 +103,7 @@ test.describe('standard-mapping joystick', () => {
       page.locator('#controls').getByRole('heading', { name: /Steering controller: G29/ }),
     ).toBeVisible();
     await setAxis(page, 0, 0, -1); // the Xbox no longer steers
-    await page.waitForTimeout(300);
+    await nextFrames(page, 18);
     await expectCommand(page, 35);
     await picker.selectOption({ label: 'None (keyboard only)' });
     await expect(

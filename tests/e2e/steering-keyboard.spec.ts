@@ -1,4 +1,5 @@
 import { expect, test } from '@playwright/test';
+import { nextFrames } from './page-helpers';
 
 import {
   expectCommand,
@@ -43,9 +44,9 @@ test.describe('keyboard steering', () => {
     // Space pauses (simulated time stops) and resumes; the run is not restarted.
     const before = (await ship(page))!.tS;
     await page.keyboard.press('Space');
-    await page.waitForTimeout(300);
+    await nextFrames(page, 18);
     const paused1 = (await ship(page))!.tS;
-    await page.waitForTimeout(500);
+    await nextFrames(page, 30);
     const paused2 = (await ship(page))!.tS;
     expect(paused1).toBeGreaterThanOrEqual(before);
     expect(paused2).toBe(paused1);

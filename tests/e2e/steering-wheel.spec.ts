@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { nextFrames } from './page-helpers';
 
 import {
   G29_ID,
@@ -83,7 +84,7 @@ test.describe('steering wheel without a standard mapping', () => {
     await dz.fill('10');
     await dz.press('Enter');
     await setAxis(page, 0, 0, 0.12); // (0.12 − 0.06)/0.94 = 6 % < 10 %
-    await page.waitForTimeout(300);
+    await nextFrames(page, 18);
     await expectCommand(page, 0);
     await setAxis(page, 0, 0, -0.1); // (0.16/0.94) = 17 % → just outside
     await expectCommand(page, -2.7); // −(0.1702 − 0.1)/0.9 × 35 = −2.73
@@ -131,7 +132,7 @@ test.describe('steering wheel without a standard mapping', () => {
     );
     await expect(page.getByLabel('Connected controllers')).not.toContainText('G29');
     const t0 = (await ship(page))!.tS;
-    await page.waitForTimeout(500);
+    await nextFrames(page, 30);
     await expectCommand(page, 15.6);
     await expect.poll(async () => (await ship(page))!.tS).toBeGreaterThan(t0); // the ship goes on
     await expect.poll(async () => (await ship(page))!.rudderDeg, { timeout: 30_000 }).toBeGreaterThan(14);

@@ -4,7 +4,15 @@
  * K′/T′ fit of a recorded run. Screenshots go to test-results/screens/trial-*.png.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { field, fill, openApp, readoutNumber, snapshot, waitForSimTime } from './page-helpers';
+import {
+  field,
+  fill,
+  mapAnimationDone,
+  openApp,
+  readoutNumber,
+  snapshot,
+  waitForSimTime,
+} from './page-helpers';
 
 const trials = (page: Page) => page.getByRole('group', { name: 'Trials' });
 const resultsTable = (page: Page) => page.getByRole('table', { name: 'Trial results' });
@@ -109,7 +117,7 @@ test.describe('trials, MMG and ghosts in the page', () => {
     await expect(labels.filter({ hasText: /^Tactical diameter \d+ m$/ })).toHaveCount(1);
     await expect(labels.filter({ hasText: 'Rudder execute' })).toHaveCount(1);
     // The map zooms to the trial when it ends: let the zoom animation settle before the screenshots.
-    await page.waitForTimeout(1500);
+    await mapAnimationDone(page);
     await page.screenshot({ path: 'test-results/screens/trial-turning-page.png' });
     await page.locator('#map').screenshot({ path: 'test-results/screens/trial-turning-map.png' });
     await shootTall(page, '#trials-details', 'test-results/screens/trial-turning-table.png');
@@ -143,7 +151,7 @@ test.describe('trials, MMG and ghosts in the page', () => {
     await expect(
       page.locator('#map .leaflet-tooltip').filter({ hasText: /^\d(nd|rd|th) execute, \d+ s$/ }),
     ).toHaveCount(4);
-    await page.waitForTimeout(1500);
+    await mapAnimationDone(page); // the map zooms to the trial when it ends
     await page.screenshot({ path: 'test-results/screens/trial-zigzag-page.png' });
     await shootTall(page, '#trials-details', 'test-results/screens/trial-zigzag-table.png');
   });
