@@ -12,6 +12,10 @@ import { reloadAndRestore } from './support/restore';
 import { loadScenario } from './support/scenarioFile';
 import type { WorldSnapshot } from '../../src/sim/ship';
 
+// One after another in one worker: the 5 000-ship run's restore is timed (< 2 s), so it does not
+// share the machine with this file's other IndexedDB runs.
+test.describe.configure({ mode: 'default' });
+
 declare global {
   interface Window {
     /** localStorage writes of the page's session (counted by the test's init script). */
