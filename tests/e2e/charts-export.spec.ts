@@ -22,6 +22,10 @@ test('heading and rate-of-turn charts saved as PNG and CSV', async ({ page }, te
   await page.getByRole('button', { name: 'Start' }).click();
   await page.getByLabel('Time acceleration').selectOption('10');
   await waitForSimTime(page, 40);
+  // A sample per frame: a loaded machine draws fewer frames in those 4 s, so wait for the samples.
+  await expect
+    .poll(() => page.evaluate(() => window.__mts.chartPoints('heading', 0)), { timeout: 30_000 })
+    .toBeGreaterThan(50);
   await page.getByRole('button', { name: 'Pause' }).click();
   const s = await snapshot(page);
   const own = s.ships[0];

@@ -79,7 +79,7 @@ test('a ship sailing onto the coast grounds on the page when the CLI says, and P
   await expect(page.locator('#notice')).toContainText('2 ship(s)');
   await alarms.getByLabel('Pause on alarm').check();
   // the coastline index is built in the worker, off the main thread
-  await expect.poll(() => landState(page)).toBe('ready');
+  await expect.poll(() => landState(page), { timeout: 60_000 }).toBe('ready');
   await page.getByRole('button', { name: 'Start' }).click();
   await page.getByLabel('Time acceleration').selectOption('10');
 
@@ -295,7 +295,7 @@ test("generated traffic near the coast is the CLI's: same seed, same ships on wa
   expect(cli).toHaveLength(41);
 
   await openApp(page);
-  await expect.poll(() => landState(page)).toBe('ready');
+  await expect.poll(() => landState(page), { timeout: 60_000 }).toBe('ready');
   await loadScenario(page, alongTheCoast, 'coast.json');
   await expect(page.locator('#notice')).toContainText('Loaded "Along the Dutch coast"');
   await page.getByRole('button', { name: 'Start' }).click();
