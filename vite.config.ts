@@ -18,8 +18,5 @@ export default defineConfig({
     environment: 'node',
     // Property tests and CLI spawns are slow on a loaded 2-core machine; a hang still fails.
     testTimeout: 30_000,
-    // Two files at a time (Vitest's default is cores − 1, one on a 2-core machine): the slowest
-    // files wait on CLI child processes, which leaves the other core idle. MTS_VITEST_WORKERS overrides.
-    maxWorkers: Number(process.env.MTS_VITEST_WORKERS ?? 2),
   },
 });
