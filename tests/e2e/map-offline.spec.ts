@@ -268,11 +268,13 @@ test('the trail is drawn along its whole path (trail canvas), and again after a 
   expect(during.transform).toContain('scale(2)');
 });
 
-/** A screenshot of the map once two taken ≥ 9 frames (150 ms) apart are the same (animations over). */
+/** A screenshot of the map once two taken 150 ms apart are the same (animations over). */
 async function stillMapShot(page: Page, name: string): Promise<{ png: Buffer; w: number; h: number }> {
   let shot = await mapShot(page, name);
   for (let i = 0; i < 20; i++) {
-    await nextFrames(page, 9);
+    // Wall time, not frames: Leaflet's animations run on the clock, and a loaded machine's frames
+    // can be seconds apart (20 tries of 9 frames ran past the test's timeout).
+    await page.waitForTimeout(150);
     const next = await mapShot(page, name);
     if (next.png.equals(shot.png)) return next;
     shot = next;
