@@ -84,14 +84,19 @@ describe('risk and situations', () => {
   });
 
   it('head-on (closed case): alters to starboard by the smallest 5° step that gives safeCpaM·(1 + margin)', () => {
-    const ships = [own(), converging(Math.PI, U, 900)];
+    // 700 s apart at 15 kn each: 20° would give just over safeCpaM, 25° gives it with the margin
+    const ships = [own(), converging(Math.PI, U, 700)];
     const d = decideOnce(ships, 0, S);
     expect(d.event).toBe(EVENT_AVOID_HEAD_ON);
     expect(d.other).toBe(1);
     expect(d.cpaM).toBeCloseTo(0, 6);
-    expect(d.tcpaS).toBeCloseTo(900, 6);
+    expect(d.tcpaS).toBeCloseTo(700, 6);
+    expect(d.speedMps).toBe(U);
     const alt = alteration(d, 0);
-    expect(alt).toBeGreaterThan(0);
+    expect(alt).toBeCloseTo(deg(25), 12);
+    const bare = cpaOf({ ...ships[0], courseRad: deg(20) }, ships[1]).cpaM;
+    expect(bare).toBeGreaterThanOrEqual(S.safeCpaM);
+    expect(bare).toBeLessThan(S.safeCpaM * (1 + PLAN_MARGIN));
     expect(cpaOf(after(ships[0], d), ships[1]).cpaM).toBeGreaterThanOrEqual(S.safeCpaM * (1 + PLAN_MARGIN));
     const smaller = { ...ships[0], courseRad: alt - ALTERATION_STEP_RAD };
     expect(cpaOf(smaller, ships[1]).cpaM).toBeLessThan(S.safeCpaM * (1 + PLAN_MARGIN));
@@ -139,6 +144,35 @@ describe('risk and situations', () => {
           if (m >= S.safeCpaM * (1 + PLAN_MARGIN)) expect(ahead).toBe(true);
         }
       }),
+    );
+  });
+});
+
+describe('not crossing ahead (property)', () => {
+  it('crosses ahead of a crossing ship she gives way to only when no candidate clears without doing so', () => {
+    fc.assert(
+      fc.property(fc.array(targetArb, { minLength: 1, maxLength: 2 }), (ts) => {
+        const ships = [own(), ...ts.map(toTarget)];
+        const d = decideOnce(ships, 0, S);
+        if (d.action !== ACTION_STEER) return;
+        const giveWayCrossing = ships.slice(1).filter((t) => {
+          const r = cpaOf(ships[0], t);
+          const risk = r.cpaM < S.safeCpaM && r.tcpaS > 0 && r.tcpaS <= S.horizonS;
+          return risk && classifyEncounter(t.n, t.e, 0, t.courseRad) === 'crossing-give-way';
+        });
+        const crossesAheadOfOne = (c: PlaneShip) =>
+          giveWayCrossing.some((t) => crossesAhead(t.n, t.e, velN(t), velE(t), velN(c), velE(c), S.horizonS));
+        const a = after(ships[0], d);
+        if (!crossesAheadOfOne(a)) return;
+        // then every candidate that clears (starboard side: a crossing from starboard forbids port) crosses ahead too
+        for (const f of [1, 0.75, 0.5, 0.25, 0])
+          for (let k = 0; k <= ALTERATION_STEPS; k++) {
+            const c = { ...ships[0], courseRad: k * ALTERATION_STEP_RAD, speedMps: U * f };
+            const m = Math.min(...ships.slice(1).map((t) => closestWithin(c, t, S.horizonS)));
+            if (m >= S.safeCpaM * (1 + PLAN_MARGIN)) expect(crossesAheadOfOne(c)).toBe(true);
+          }
+      }),
+      { numRuns: 300 },
     );
   });
 });
@@ -263,24 +297,27 @@ describe('stand-on ship (property)', () => {
 });
 
 describe('never to port for a ship on her own port side (property)', () => {
-  it('one to three random targets; whenever one at risk lies on her port side, no alteration to port', () => {
+  const onPortAtRisk = (o: PlaneShip, t: PlaneShip) => {
+    const r = cpaOf(o, t);
+    const onPort = wrapRadPi(Math.atan2(t.e - o.e, t.n - o.n) - o.courseRad) < 0;
+    return onPort && r.cpaM < S.safeCpaM && r.tcpaS > 0 && r.tcpaS <= S.horizonS;
+  };
+
+  it('a ship at risk on her port side, alone or with up to two others: no alteration to port, first look or at the stand-on limit', () => {
     fc.assert(
-      fc.property(
-        fc.array(targetArb, { minLength: 1, maxLength: 3 }),
-        fc.integer({ min: 0, max: 1200 }),
-        (ts, tS) => {
-          const ships = [own(), ...ts.map(toTarget)];
-          const state = new AvoidanceState();
-          // first look, and a second at the stand-on limit with the same picture aged
-          const d = decideOnce(ships, 0, S, { state, tS });
-          const portRisk = ships.slice(1).some((t) => {
-            const r = cpaOf(ships[0], t);
-            const onPort = wrapRadPi(Math.atan2(t.e, t.n)) < 0;
-            return onPort && r.cpaM < S.safeCpaM && r.tcpaS > 0 && r.tcpaS <= S.horizonS;
-          });
-          if (portRisk && d.action === ACTION_STEER) expect(alteration(d, 0)).toBeGreaterThanOrEqual(0);
-        },
-      ),
+      fc.property(targetArb, fc.array(targetArb, { maxLength: 2 }), (first, more) => {
+        const ships = [own(), toTarget(first), ...more.map(toTarget)];
+        fc.pre(onPortAtRisk(ships[0], ships[1]));
+        const d = decideOnce(ships, 0, S);
+        if (d.action === ACTION_STEER) expect(alteration(d, 0)).toBeGreaterThanOrEqual(0);
+        // the same picture again after she has stood on since long before (her give-way ship not acting)
+        const state = new AvoidanceState();
+        state.resize(ships.length);
+        decideOnce(ships, 0, S, { state, tS: 0 });
+        const d2 = decideOnce(ships, 0, S, { state, tS: 10 });
+        if (d2.action === ACTION_STEER) expect(alteration(d2, 0)).toBeGreaterThanOrEqual(0);
+      }),
+      { numRuns: 300 },
     );
   });
 });
@@ -439,7 +476,7 @@ describe('resume', () => {
     expect(r.minSeparationM[0][1]).toBeGreaterThanOrEqual(S.safeCpaM * 0.95);
   });
 
-  it('no resume while TCPA > 0, nor while the way back runs into another ship (property)', () => {
+  it('no resume while TCPA > 0 (property)', () => {
     fc.assert(
       fc.property(
         fc.array(targetArb, { minLength: 1, maxLength: 3 }),
@@ -490,7 +527,8 @@ describe('resume', () => {
 
 describe('state and restore', () => {
   it('a restored copy of the state (copyFrom) makes bit-identical decisions from then on', () => {
-    const ships = [own(), converging(deg(250), U, 1000), converging(deg(100), U * 0.8, 1100, -400)];
+    // ship 0 stands on for ship 1 (crossing from her port side), ship 1 gives way; ship 2 far off
+    const ships = [own(), converging(deg(80), U, 1000), { n: -30000, e: 0, courseRad: Math.PI, speedMps: U }];
     const avoids = [true, true, true];
     // run 600 s, copy, then both continue: same events
     const decider = new AvoidanceDecider();
@@ -510,7 +548,9 @@ describe('state and restore', () => {
         n: p.n + p.speedMps * Math.cos(p.courseRad) * t,
         e: p.e + p.speedMps * Math.sin(p.courseRad) * t,
       }));
-    for (let t = 0; t < 600; t += 10) step(state, decider, moved(t), t);
+    for (let t = 100; t < 600; t += 10) step(state, decider, moved(t), t);
+    // every column carries something worth restoring (a time, a stand-on ship's velocity)
+    expect(state.columns().every((c) => Array.from(c.subarray(0, 3)).some((x) => x !== 0))).toBe(true);
     const restored = new AvoidanceState();
     restored.copyFrom(state);
     expect(restored.columns().map((c) => Array.from(c.subarray(0, 3)))).toEqual(
