@@ -1,5 +1,5 @@
 /**
- * The page's run as an exact checkpoint (sim/worldCheckpoint.ts) — what a reload, a crash or an
+ * The page's run as an exact checkpoint (sim/packed/index.ts) — what a reload, a crash or an
  * Undo restores instead of re-simulating from t = 0: the scenario the run was built from (its
  * schedules, so later scheduled commands still come), the world's state with every command
  * received so far, and the page's own autopilot (on or off, and the command you had given before
@@ -17,23 +17,22 @@ import {
 import { scenarioShips } from '../../io/trafficScenario';
 import type { LatLngDeg } from '../../geo/geodesy';
 import { RoutePilot } from '../../sim/autopilot/index';
-import { isEngineOrder } from '../../sim/engine';
+import { isEngineOrder } from '../../sim/models/engine';
 import { degToRad, radToDeg } from '../../units/units';
-import type { World } from '../../sim/world';
-import { restoreCheckpoint } from '../../sim/worldCheckpoint';
+import type { World } from '../../sim/world/world';
 import {
   decodePackedCheckpoint,
   packCheckpoint,
-  unpackCheckpoint,
+  restoreCheckpoint,
   type PackedCheckpoint,
-} from '../../sim/packedCheckpoint';
+} from '../../sim/packed/index';
 
 export interface RunCheckpoint {
   /** The scenario the run was built from (not its recorded form: the histories are in `data`). */
   readonly scenario: Scenario;
   readonly stepCount: number;
   /**
-   * The world's state with the command histories, packed into typed arrays (sim/packedCheckpoint.ts):
+   * The world's state with the command histories, packed into typed arrays (sim/packed/index.ts):
    * cheap to take, handed to IndexedDB as it is (session.ts), encoded as JSON only for localStorage.
    */
   readonly data: PackedCheckpoint;
@@ -92,10 +91,9 @@ export function restoredWorld(
   stepCount: number,
   options: BuildOptions = {},
 ): World {
-  const data = unpackCheckpoint(cp.data);
   const built = withoutPilots(resumeScenario(recorded, cp.scenario, stepCount), options);
   const world = buildWorld(built, options);
-  restoreCheckpoint(world, data);
+  restoreCheckpoint(world, cp.data);
   giveAtCheckpoint(world, built);
   return world;
 }
@@ -172,7 +170,7 @@ export function recordedAtCheckpoint(cp: RunCheckpoint): Scenario {
 /**
  * A stored checkpoint read back, or null if it is not one: from localStorage `data` is
  * encodePackedCheckpoint's text, from IndexedDB the packed arrays themselves (checked in full
- * when restored: unpackCheckpoint).
+ * when restored: restoreCheckpoint).
  */
 export function parseRunCheckpoint(raw: unknown): RunCheckpoint | null {
   if (typeof raw !== 'object' || raw === null) return null;
