@@ -7,11 +7,9 @@
  * long the run. A run above MAX_SHIP_STEPS is refused with the numbers unless --allow-long; a run
  * that takes more than 2 s says how far it is and how long it has left on stderr; Ctrl-C stops it
  * and says where (with --out, the rows so far are kept in OUT.partial). Errors go to stderr with
- * exit code 2 and nothing is written. Same sim/ code as the page.
+ * exit code 2 and nothing is written. Outputs never destroy what is at their path (outputFile.ts: the
+ * input or the other output is refused, a FIFO or device is written through). Same sim/ code as the page.
  */
-import { createWriteStream, renameSync, rmSync, writeFileSync } from 'node:fs';
-import { once } from 'node:events';
-import type { Writable } from 'node:stream';
 import { eventsCsv } from '../io/eventsCsv';
 import { TrackCsvRun, stepsPerRow } from '../io/trackCsv';
 import { EncounterMonitor } from '../sim/traffic/encounters';
@@ -19,6 +17,7 @@ import { runSizeIssue, shipSteps } from '../io/runSize';
 import { UsageError, numberFlag, parseArgs } from './args';
 import { readScenarioFile, runCliAsync } from './cliCommon';
 import { landIndex10m } from './landIndexNode';
+import { checkOutputsApart, inputIdentity, openOutput, outputTarget, writeOutput } from './outputFile';
 
 const USAGE =
   'usage: npm run -s simulate -- SCENARIO.json [--out track.csv] [--every 1] [--duration S] [--events events.csv] [--allow-long]';
@@ -38,7 +37,16 @@ async function main(argv: readonly string[]): Promise<number> {
       return 0;
     }
     if (args.positional.length !== 1) throw new UsageError('give exactly one scenario file');
-    const scenario = readScenarioFile(args.positional[0]);
+    const input = args.positional[0];
+    const scenario = readScenarioFile(input);
+    const outFile = args.flags.get('out');
+    const eventsFile = args.flags.get('events');
+    const outTarget = typeof outFile === 'string' ? outputTarget('--out', outFile) : null;
+    const eventsTarget = typeof eventsFile === 'string' ? outputTarget('--events', eventsFile) : null;
+    checkOutputsApart(
+      { path: input, ...inputIdentity(input) },
+      [outTarget, eventsTarget].filter((t) => t !== null),
+    );
     const everyS = numberFlag(args, 'every') ?? 1;
     const durationFlag = numberFlag(args, 'duration');
     const durationS = durationFlag ?? scenario.durationS;
@@ -46,9 +54,7 @@ async function main(argv: readonly string[]): Promise<number> {
     if (!(durationS > 0)) throw new UsageError(`--duration: must be > 0 (got ${durationS})`);
     stepsPerRow(everyS, scenario.dtS); // validate before any output
     const land = landIndex10m();
-    const eventsFile = args.flags.get('events');
-    const monitor =
-      typeof eventsFile === 'string' ? new EncounterMonitor(scenario.encounters, { land }) : null;
+    const monitor = eventsTarget ? new EncounterMonitor(scenario.encounters, { land }) : null;
     if (monitor) {
       try {
         monitor.stepsPerCheck(scenario.dtS); // validate before any output
@@ -70,9 +76,9 @@ async function main(argv: readonly string[]): Promise<number> {
         `simulate: --allow-long: ${shipSteps(durationS, scenario.dtS, ships).toExponential(2)} ship-steps, above the usual limit; progress follows here every ${PROGRESS_EVERY_MS / 1000} s\n`,
       );
 
-    const outFile = args.flags.get('out');
-    const partial = typeof outFile === 'string' ? `${outFile}.partial` : null;
-    const sink: Writable = partial ? createWriteStream(partial) : process.stdout;
+    const out = outTarget ? openOutput(outTarget) : null;
+    const sink = out ? out.stream : process.stdout;
+    const partial = outTarget?.partial ?? null;
     let broken: Error | null = null;
     let wake: (() => void) | null = null; // resolves the wait for 'drain' (or an error)
     sink.on('error', (e) => {
@@ -116,35 +122,30 @@ async function main(argv: readonly string[]): Promise<number> {
       }
       await flush();
     } catch (e) {
-      if (partial) {
-        sink.destroy();
-        rmSync(partial, { force: true });
-      }
+      out?.abort();
       throw e;
     } finally {
       process.off('SIGINT', onSigint);
     }
-    if (partial) {
-      sink.end();
-      await once(sink, 'close');
-    }
     if (broken) {
       if ((broken as NodeJS.ErrnoException).code === 'EPIPE') return 0; // e.g. `| head`: the reader has all it wants
+      out?.abort();
       throw broken;
     }
     if (interrupted) {
+      await out?.close();
       const at = `t = ${(run.stepsDone * scenario.dtS).toFixed(3)} s of ${durationS} s`;
       process.stderr.write(
         `simulate: interrupted at ${at}; ${partial ? `the rows up to then are in ${partial}` : 'the rows up to then were written'}\n`,
       );
       return 130;
     }
-    if (monitor && typeof eventsFile === 'string')
-      writeFileSync(
-        eventsFile,
+    if (monitor && eventsTarget)
+      writeOutput(
+        eventsTarget,
         eventsCsv(monitor.log, (i) => run.world.spec(i).name),
       );
-    if (partial && typeof outFile === 'string') renameSync(partial, outFile);
+    await out?.commit();
     return 0;
   });
 }
