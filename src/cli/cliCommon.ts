@@ -1,26 +1,16 @@
 /** What both CLIs share: reading the scenario file, and turning any error into a message and exit code 2. */
-import { readFileSync, statSync } from 'node:fs';
 import { ScenarioError, loadScenario, type Scenario } from '../io/scenario';
 import { MAX_CLI_FILE_BYTES } from '../io/scenarioLimits';
 import { UsageError } from './args';
+import { readInputBytes } from './readInput';
 
-const mb = (bytes: number) => `${(bytes / 1024 / 1024).toFixed(1)} MB`;
-
-/** Reads and validates a scenario file; a missing or unreadable file is a UsageError. */
+/**
+ * Reads (at most MAX_CLI_FILE_BYTES, whatever the file is) and validates a scenario file; a missing
+ * or unreadable file is a UsageError.
+ */
 export function readScenarioFile(file: string): Scenario {
-  let text: string;
-  try {
-    const size = statSync(file).size;
-    if (size > MAX_CLI_FILE_BYTES)
-      throw new ScenarioError([
-        `(file): ${file} is ${mb(size)}, more than the ${mb(MAX_CLI_FILE_BYTES)} a scenario file may be`,
-      ]);
-    text = readFileSync(file, 'utf8');
-  } catch (e) {
-    if (e instanceof ScenarioError) throw e;
-    throw new UsageError(`cannot read ${file}: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}`);
-  }
-  return loadScenario(text);
+  const bytes = readInputBytes(file, MAX_CLI_FILE_BYTES);
+  return loadScenario(Buffer.from(bytes).toString('utf8'));
 }
 
 function report(name: string, usage: string, e: unknown): number {

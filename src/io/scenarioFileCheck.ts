@@ -24,6 +24,11 @@ export function fileSizeIssue(bytes: number, maxBytes = MAX_PAGE_FILE_BYTES): st
   return null;
 }
 
+/** A source of unknown size (a FIFO, a device, standard input) that went on past the limit. */
+export function streamTooLongIssue(maxBytes: number): string {
+  return `(file): goes on past the ${mb(maxBytes)} limit for a scenario file (reading stopped there: a device or a pipe that does not end?)`;
+}
+
 async function readBytes(file: Blob, onProgress: (p: LoadProgress) => void): Promise<Uint8Array> {
   const out = new Uint8Array(file.size);
   let at = 0;
