@@ -1,16 +1,18 @@
 /** What both CLIs share: reading the scenario file, and turning any error into a message and exit code 2. */
-import { ScenarioError, loadScenario, type Scenario } from '../io/scenario';
+import { ScenarioError, type Scenario } from '../io/scenario';
+import { scenarioFromBytes } from '../io/scenarioBytes';
 import { MAX_CLI_FILE_BYTES } from '../io/scenarioLimits';
 import { UsageError } from './args';
 import { readInputBytes } from './readInput';
 
 /**
- * Reads (at most MAX_CLI_FILE_BYTES, whatever the file is) and validates a scenario file; a missing
- * or unreadable file is a UsageError.
+ * Reads (at most MAX_CLI_FILE_BYTES, whatever the file is) and validates a scenario file with the
+ * page's own loader (io/scenarioBytes.ts); a missing or unreadable file is a UsageError.
  */
 export function readScenarioFile(file: string): Scenario {
-  const bytes = readInputBytes(file, MAX_CLI_FILE_BYTES);
-  return loadScenario(Buffer.from(bytes).toString('utf8'));
+  const r = scenarioFromBytes(readInputBytes(file, MAX_CLI_FILE_BYTES));
+  if (!r.ok) throw new ScenarioError(r.issues);
+  return r.scenario;
 }
 
 function report(name: string, usage: string, e: unknown): number {

@@ -52,12 +52,18 @@ async function main(argv: readonly string[]): Promise<number> {
     const durationS = durationFlag ?? scenario.durationS;
     if (durationS === undefined) throw new UsageError('the scenario has no durationS: give --duration S');
     if (!(durationS > 0)) throw new UsageError(`--duration: must be > 0 (got ${durationS})`);
+    if (durationS < scenario.dtS)
+      // the file's durationS is held to the same by the loader (io/scenarioRules.ts)
+      throw new UsageError(
+        `--duration: must be at least one step, dtS = ${scenario.dtS} s (shorter, the run is only its t = 0 row) (got ${durationS})`,
+      );
     stepsPerRow(everyS, scenario.dtS); // validate before any output
     const land = landIndex10m();
     const monitor = eventsTarget ? new EncounterMonitor(scenario.encounters, { land }) : null;
     if (monitor) {
       try {
-        monitor.stepsPerCheck(scenario.dtS); // validate before any output
+        // A file's own checkEveryS is held to whole steps by the loader; this catches the default (1 s) at an odd dtS.
+        monitor.stepsPerCheck(scenario.dtS);
       } catch (e) {
         throw new UsageError(`encounters.${(e as Error).message}`);
       }

@@ -85,7 +85,11 @@ function main(argv: readonly string[]): number {
     const environment = toWorldEnvironment(scenario); // current and wind, if the scenario has them
     if (!(dtS >= MIN_DT_S && dtS <= MAX_DT_S))
       throw new UsageError(`--dt: must be in [${MIN_DT_S}, ${MAX_DT_S}] s (got ${dtS})`);
-    if (dtS !== scenario.dtS) validateScenario({ ...scenario, dtS }); // the step rules, at the trial's step
+    if (dtS !== scenario.dtS) {
+      // The step rules at the trial's step; a trial has no run duration and no encounter checks.
+      const { durationS: _run, encounters: _checks, ...ships } = scenario;
+      validateScenario({ ...ships, dtS });
+    }
     const speedMps = spec.model.speedMps(initialState(spec));
     const head = {
       scenario: scenario.name ?? null,

@@ -18,6 +18,7 @@ import type { LandIndex } from '../sim/traffic/landIndex';
 import { environmentSchema, scenarioSchema, type Scenario, type ScenarioShip } from './scenarioSchema';
 import { TrafficError, generatedShips, scenarioShips, shipsOnLand } from './trafficScenario';
 import { jsonPrecheckIssue } from './jsonPrecheck';
+import { duplicateKeyIssue } from './jsonDuplicateKeys';
 import { crossFieldIssues } from './scenarioRules';
 import { MAX_ISSUES_SHOWN } from './scenarioLimits';
 
@@ -98,15 +99,25 @@ export function validateScenario(data: unknown): Scenario {
   return scenario;
 }
 
-/** Parses and validates scenario JSON text. Throws ScenarioError. */
-export function loadScenario(jsonText: string): Scenario {
+/** Parses scenario JSON text, refusing a key given twice in one object. Throws ScenarioError. */
+export function parseScenarioJson(jsonText: string): unknown {
   let data: unknown;
   try {
     data = JSON.parse(jsonText);
   } catch (e) {
     throw new ScenarioError([`not valid JSON: ${(e as Error).message}`]);
   }
-  return validateScenario(data);
+  const twice = duplicateKeyIssue(jsonText);
+  if (twice) throw new ScenarioError([twice]);
+  return data;
+}
+
+/**
+ * Parses and validates scenario JSON text. Throws ScenarioError. Files from users go through
+ * scenarioBytes.ts (bytes → text → this), on the page and in the CLI alike.
+ */
+export function loadScenario(jsonText: string): Scenario {
+  return validateScenario(parseScenarioJson(jsonText));
 }
 
 /**

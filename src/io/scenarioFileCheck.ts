@@ -1,10 +1,12 @@
 /**
  * A scenario file from the user, read and checked the way the page's worker does it (and testable
- * in Node): size limit first (before a byte is read), then the bytes (with progress), strict UTF-8,
- * JSON, and the scenario schema and rules. Never throws: the result lists the problems.
+ * in Node): size limit first (before a byte is read), then the bytes (with progress), then the one
+ * loader the CLI uses too (scenarioBytes.ts). Never throws: the result lists the problems.
  */
-import { ScenarioError, validateScenario, type Scenario } from './scenario';
+import { scenarioFromBytes, type LoadResult } from './scenarioBytes';
 import { MAX_PAGE_FILE_BYTES } from './scenarioLimits';
+
+export type { LoadResult } from './scenarioBytes';
 
 export type LoadPhase = 'reading' | 'parsing' | 'validating';
 export interface LoadProgress {
@@ -12,7 +14,6 @@ export interface LoadProgress {
   /** Share of the phase done, 0…1 (reading only). */
   readonly fraction?: number;
 }
-export type LoadResult = { ok: true; scenario: Scenario } | { ok: false; issues: string[] };
 
 const mb = (bytes: number) =>
   bytes < 1024 * 1024 ? `${(bytes / 1024).toFixed(1)} kB` : `${(bytes / 1024 / 1024).toFixed(1)} MB`;
@@ -48,27 +49,13 @@ export async function checkScenarioFile(
   onProgress: (p: LoadProgress) => void = () => {},
   maxBytes = MAX_PAGE_FILE_BYTES,
 ): Promise<LoadResult> {
-  const tooBig = fileSizeIssue(file.size, maxBytes);
+  const tooBig = file.size > maxBytes ? fileSizeIssue(file.size, maxBytes) : null;
   if (tooBig) return { ok: false, issues: [tooBig] };
+  let bytes: Uint8Array;
   try {
-    const bytes = await readBytes(file, onProgress);
-    let text: string;
-    try {
-      text = new TextDecoder('utf-8', { fatal: true }).decode(bytes);
-    } catch {
-      return { ok: false, issues: ['(file): is not UTF-8 text (a scenario file is JSON in UTF-8)'] };
-    }
-    onProgress({ phase: 'parsing' });
-    let data: unknown;
-    try {
-      data = JSON.parse(text);
-    } catch (e) {
-      return { ok: false, issues: [`not valid JSON: ${(e as Error).message}`] };
-    }
-    onProgress({ phase: 'validating' });
-    return { ok: true, scenario: validateScenario(data) };
+    bytes = await readBytes(file, onProgress);
   } catch (e) {
-    if (e instanceof ScenarioError) return { ok: false, issues: [...e.issues] };
-    return { ok: false, issues: [`(file): could not be checked: ${(e as Error).message}`] };
+    return { ok: false, issues: [`(file): could not be read: ${(e as Error).message}`] };
   }
+  return scenarioFromBytes(bytes, (phase) => onProgress({ phase }));
 }

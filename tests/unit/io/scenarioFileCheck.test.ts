@@ -46,7 +46,9 @@ describe('scenario file check (what the page’s worker runs)', () => {
     expect(await checkScenarioFile(blob([]))).toEqual({ ok: false, issues: ['(file): is empty'] });
     expect(await checkScenarioFile(blob([new Uint8Array([0x7b, 0xff, 0xfe, 0x7d])]))).toEqual({
       ok: false,
-      issues: ['(file): is not UTF-8 text (a scenario file is JSON in UTF-8)'],
+      issues: [
+        '(file): is not UTF-8 text: byte 2 (line 1, column 2, after "{") is 0xFF, which UTF-8 does not allow there; a scenario file is JSON text: save it as UTF-8',
+      ],
     });
     const bad = await checkScenarioFile(blob(['{"version": 1,']));
     expect(!bad.ok && bad.issues[0]).toMatch(/^not valid JSON: /);
