@@ -1,14 +1,16 @@
 /**
  * `npm run nmea-bridge -- [--ws-port 10111] [--tcp-port 10110] [--host 127.0.0.1]
- * [--udp HOST:PORT]`: the page sends its NMEA 0183 / AIS sentences over WebSocket; plotters read
- * them on the TCP port (and, with --udp, as UDP datagrams). Listens on 127.0.0.1 unless --host says
- * otherwise. Port 0 picks a free port; the ports in use are printed on the first line.
+ * [--udp HOST:PORT] [--allow-origin ORIGIN]…`: the page sends its NMEA 0183 / AIS sentences over
+ * WebSocket; plotters read them on the TCP port (and, with --udp, as UDP datagrams). Listens on
+ * 127.0.0.1 unless --host says otherwise. Port 0 picks a free port; the ports in use are printed on
+ * the first line. WebSockets are taken only from the page's origins: by default the dev and preview
+ * servers on loopback (http://127.0.0.1:*, http://localhost:*); --allow-origin (repeatable) replaces them.
  */
 import { UsageError, numberFlag, parseArgs } from './args';
 import { startBridge } from './nmeaBridgeServer';
 
 const USAGE =
-  'usage: npm run nmea-bridge -- [--ws-port 10111] [--tcp-port 10110] [--host 127.0.0.1] [--udp HOST:PORT]';
+  'usage: npm run nmea-bridge -- [--ws-port 10111] [--tcp-port 10110] [--host 127.0.0.1] [--udp HOST:PORT] [--allow-origin http://127.0.0.1:* …]';
 
 function port(v: number | undefined, name: string, fallback: number): number {
   if (v === undefined) return fallback;
@@ -26,10 +28,20 @@ function udpTarget(v: string | true | undefined): { host: string; port: number }
   return { host: m[1].replace(/^\[(.*)\]$/, '$1'), port: p };
 }
 
+/** `--allow-origin` values: `scheme://host[:port]` or `scheme://host:*`. */
+function allowOrigins(values: readonly string[] | undefined): readonly string[] | undefined {
+  for (const v of values ?? [])
+    if (!/^[a-z][a-z0-9+.-]*:\/\/[^/\s]+?(?::(?:\d+|\*))?$/i.test(v) || v.endsWith('/'))
+      throw new UsageError(
+        `--allow-origin: must be an origin such as https://mts.example or http://127.0.0.1:* (got ${v})`,
+      );
+  return values;
+}
+
 async function main(argv: readonly string[]): Promise<number> {
   let options;
   try {
-    const args = parseArgs(argv, ['ws-port', 'tcp-port', 'host', 'udp'], ['help']);
+    const args = parseArgs(argv, ['ws-port', 'tcp-port', 'host', 'udp'], ['help'], ['allow-origin']);
     if (args.flags.has('help')) {
       process.stdout.write(USAGE + '\n');
       return 0;
@@ -41,6 +53,7 @@ async function main(argv: readonly string[]): Promise<number> {
       wsPort: port(numberFlag(args, 'ws-port'), 'ws-port', 10111),
       tcpPort: port(numberFlag(args, 'tcp-port'), 'tcp-port', 10110),
       udp: udpTarget(args.flags.get('udp')),
+      allowOrigins: allowOrigins(args.lists.get('allow-origin')),
       log: (line: string) => process.stderr.write(`nmea-bridge: ${line}\n`),
     };
   } catch (e) {

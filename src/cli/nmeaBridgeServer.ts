@@ -14,7 +14,26 @@ export interface BridgeOptions {
   readonly wsPort: number;
   readonly tcpPort: number;
   readonly udp?: { readonly host: string; readonly port: number };
+  /**
+   * Page origins a WebSocket may come from: exact (`https://mts.example`) or any port
+   * (`http://127.0.0.1:*`). Default DEFAULT_ALLOWED_ORIGINS. A client that sends no Origin is not
+   * a web page (browsers always send one) and is let in.
+   */
+  readonly allowOrigins?: readonly string[];
   readonly log: (line: string) => void;
+}
+
+/** The page's own origins: the dev server and the preview on loopback, any port. */
+export const DEFAULT_ALLOWED_ORIGINS: readonly string[] = ['http://127.0.0.1:*', 'http://localhost:*'];
+
+/** Whether `origin` matches one of `patterns` (exact, or `scheme://host:*` for any port). */
+export function originAllowed(origin: string, patterns: readonly string[]): boolean {
+  return patterns.some((p) =>
+    p.endsWith(':*')
+      ? origin === p.slice(0, -2) ||
+        (origin.startsWith(p.slice(0, -1)) && /^\d+$/.test(origin.slice(p.length - 1)))
+      : origin === p,
+  );
 }
 
 export interface Bridge {
@@ -72,6 +91,8 @@ export async function startBridge(o: BridgeOptions): Promise<Bridge> {
     const data = line + '\r\n';
     for (const c of clients) {
       if (c.writableLength > MAX_CLIENT_BACKLOG_BYTES) {
+        // Out of the set at once: its 'close' comes later, and every sentence until then would say it again.
+        clients.delete(c);
         o.log(`TCP client ${c.remoteAddress}:${c.remotePort} is not reading: disconnected`);
         c.destroy();
         continue;
@@ -81,7 +102,26 @@ export async function startBridge(o: BridgeOptions): Promise<Bridge> {
     if (udp && o.udp) udp.send(data, o.udp.port, o.udp.host);
   };
 
-  const wss = new WebSocketServer({ host: o.host, port: o.wsPort });
+  const allowed = o.allowOrigins ?? DEFAULT_ALLOWED_ORIGINS;
+  const refusedOrigins = new Set<string>();
+  const wss = new WebSocketServer({
+    host: o.host,
+    port: o.wsPort,
+    // Any web page the user has open could otherwise connect and reach every plotter.
+    verifyClient: (
+      { origin }: { origin?: string },
+      answer: (ok: boolean, code?: number, message?: string) => void,
+    ) => {
+      if (origin === undefined || originAllowed(origin, allowed)) return answer(true);
+      if (!refusedOrigins.has(origin)) {
+        refusedOrigins.add(origin);
+        o.log(
+          `refused a WebSocket from the page origin ${origin} (allowed: ${allowed.join(', ')}; add one with --allow-origin); further ones from it are refused silently`,
+        );
+      }
+      answer(false, 403, 'origin not allowed');
+    },
+  });
   const wsPort = await listen(wss, o.wsPort, o.host, 'WebSocket').catch(async (e: unknown) => {
     await new Promise((r) => tcp.close(r));
     throw e;

@@ -125,3 +125,82 @@ describe('nmea-bridge', () => {
     );
   }, 30_000);
 });
+
+/** Opens a WebSocket as a page of `origin` would; resolves 'open' or the HTTP status that refused it. */
+function pageSocket(port: number, origin: string): Promise<{ ws: WebSocket; result: 'open' | number }> {
+  const ws = new WebSocket(`ws://${HOST}:${port}`, { origin });
+  return new Promise((resolve) => {
+    ws.once('open', () => resolve({ ws, result: 'open' }));
+    ws.once('unexpected-response', (_req, res) => resolve({ ws, result: res.statusCode ?? 0 }));
+    ws.once('error', () => {});
+  });
+}
+
+describe('nmea-bridge: only the page’s own origins', () => {
+  it('refuses a WebSocket from another web page (logged once), takes the dev/preview origins', async () => {
+    const plotter = await tcpClient();
+    for (let k = 0; k < 3; k++) {
+      const evil = await pageSocket(wsPort, 'https://evil.example');
+      expect(evil.result).toBe(403);
+      evil.ws.terminate();
+    }
+    expect(stderr.match(/refused a WebSocket from the page origin https:\/\/evil\.example/g)).toHaveLength(1);
+    for (const origin of ['http://localhost:5173', 'http://127.0.0.1:4173']) {
+      const page = await pageSocket(wsPort, origin);
+      expect(page.result, origin).toBe('open');
+      page.ws.send(frameSentence('HEHDT,45.0,T'));
+      await until(() => plotter.lines.length > 0, `a line from ${origin}`);
+      plotter.lines.length = 0;
+      page.ws.close();
+    }
+    for (const origin of ['http://localhost.evil.example:80', 'http://127.0.0.1:80.evil.example', 'null'])
+      expect((await pageSocket(wsPort, origin)).result, origin).toBe(403);
+    plotter.socket.destroy();
+  }, 30_000);
+
+  it('--allow-origin (repeatable) replaces the defaults; a bad one is named', async () => {
+    const { proc, line } = await startBridge([
+      '--ws-port',
+      '0',
+      '--tcp-port',
+      '0',
+      '--allow-origin',
+      'https://mts.example',
+      '--allow-origin=http://10.0.0.5:*',
+    ]);
+    try {
+      const port = Number(/ws:\/\/127\.0\.0\.1:(\d+)/.exec(line)?.[1]);
+      expect((await pageSocket(port, 'https://mts.example')).result).toBe('open');
+      expect((await pageSocket(port, 'http://10.0.0.5:8080')).result).toBe('open');
+      expect((await pageSocket(port, 'http://localhost:5173')).result).toBe(403);
+    } finally {
+      proc.kill('SIGTERM');
+    }
+    await expect(startBridge(['--allow-origin', 'mts.example/'])).rejects.toThrow(
+      /exited 2: nmea-bridge: --allow-origin: must be an origin such as https:\/\/mts\.example/,
+    );
+  }, 30_000);
+
+  it('says once that a stalled TCP client is not reading, not once per sentence', async () => {
+    const stalled = await tcpClient();
+    stalled.socket.pause(); // a plotter that stopped reading
+    const before = stderr.length;
+    const page = await pageSocket(wsPort, 'http://localhost:5173');
+    expect(page.result).toBe('open');
+    // Long sentences (AIS): the bytes pile up with fewer sentences to check.
+    const ais = frameSentence('AIVDM,1,1,,A,15M67FC000G?ufbE`FepT@3n00Sa,0', '!');
+    const batch = Array.from({ length: 10_000 }, () => ais).join('\r\n');
+    for (let k = 0; k < 40; k++) page.ws.send(batch); // ≈ 20 MB: past the kernel's buffers and the bridge's 1 MB
+    await until(
+      () => /is not reading: disconnected/.test(stderr.slice(before)),
+      'the stalled client cut off',
+      60_000,
+    );
+    for (let k = 0; k < 5; k++) page.ws.send(batch);
+    await until(() => /TCP client \S+ left/.test(stderr.slice(before)), 'its close', 30_000);
+    await new Promise((r) => setTimeout(r, 300));
+    expect(stderr.slice(before).match(/is not reading/g)).toHaveLength(1);
+    page.ws.close();
+    stalled.socket.destroy();
+  }, 120_000);
+});
