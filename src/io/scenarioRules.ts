@@ -6,7 +6,7 @@
  * duration of at least one step — so the page and the CLI take or refuse the same files.
  * Each problem is `path: reason` with the file's own field names.
  */
-import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/engine';
+import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/models/engine';
 import { knToMps } from '../units/units';
 import { EncounterMonitor } from '../sim/traffic/encounters';
 import { ParameterError } from '../sim/validation';

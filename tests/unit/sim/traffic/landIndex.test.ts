@@ -10,14 +10,14 @@ import fc from 'fast-check';
 import type { Topology } from 'topojson-specification';
 import { beforeAll, describe, expect, it } from 'vitest';
 
-import { landPolygons } from '../../../../src/map/offline/landTopology';
-import type { PlanarPolygon } from '../../../../src/map/offline/antimeridian';
+import { landPolygons } from '../../../../src/geo/coastline/landTopology';
+import type { PlanarPolygon } from '../../../../src/geo/coastline/antimeridian';
 import { LandIndex } from '../../../../src/sim/traffic/landIndex';
 import { hullMeetsLand } from '../../../../src/sim/traffic/grounding';
 import { EncounterMonitor } from '../../../../src/sim/traffic/encounters';
-import { NomotoModel } from '../../../../src/sim/nomoto';
+import { NomotoModel } from '../../../../src/sim/models/nomoto';
 import { degToRad, knToMps } from '../../../../src/units/units';
-import { World } from '../../../../src/sim/world';
+import { World } from '../../../../src/sim/world/world';
 import { distanceRad } from '../../../../src/geo/spherical';
 
 const R = Math.PI / 180;

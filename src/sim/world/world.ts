@@ -1,0 +1,429 @@
+/**
+ * Many ships advanced together at one fixed step. The world never reads a clock: time comes in
+ * only as whole steps of `dtS`, and simulated time is `stepCount·dtS`, so the same scenario gives
+ * the identical trajectory whatever the frame pattern or time acceleration of the caller.
+ *
+ * The world is a store and an ordered list of systems over it (the model: bitECS's pipe, systems
+ * in a fixed order over structure-of-arrays components):
+ *   - the store (world/store.ts): columns per ship (sim/shipColumns.ts: position, rudder angle and
+ *     command, limits, Nomoto K/T/U, propeller revolutions, current at the ship …), each ship's
+ *     state vector (what `state(i)` returns, live), its spec, model, command channels and pilot;
+ *   - the step (world/system.ts STEP_ORDER, one file each in world/systems/): pilots, the place of
+ *     avoidance (none yet), ambient (current at each ship, wind now), the Nomoto batch kernel, the
+ *     generic RK4 kernel of every other model, propeller revolutions, drift, position on the
+ *     sphere, then the scheduled commands due by the step's end;
+ *   - the API below: ships, commands, pilots, state and snapshots, checkpoints (world/state.ts).
+ * Any command source — keyboard, schedule, an autopilot — writes the command column; the kernels
+ * read it at the start of each step. On the default geodesy path nothing is allocated per step.
+ */
+import type { Geodesy } from '../../geo/geodesy';
+
+import {
+  IDX_EAST,
+  IDX_NORTH,
+  IDX_PSI,
+  IDX_R,
+  type RudderCommand,
+  type ShipModel,
+  type ShipSnapshot,
+  type ShipSpec,
+  type WorldSnapshot,
+} from '../ship';
+import type { CurrentField } from '../environment/current';
+import type { WindField } from '../environment/wind';
+import { engineOrderError, supportsAstern, type EngineCommand, type EngineOrder } from '../models/engine';
+import type { ShipColumns } from '../shipColumns';
+import { createWorldColumns, ensureWorldColumns, type WorldColumns } from '../worldColumns';
+import { mpsToKn, radToDeg, wrapDeg360 } from '../../units/units';
+import { requirePositive, requireFinite, ParameterError } from '../validation';
+import { ShipStore } from './store';
+import { inStepOrder, type StepSystem } from './system';
+import { checkShipSpec } from './shipSpecCheck';
+import { exportWorldState, importWorldState, type WorldState } from './state';
+import { PilotsSystem, type StepPilot } from './systems/pilots';
+import { AmbientSystem } from './systems/ambient';
+import { NomotoKernelSystem } from './systems/nomotoKernel';
+import { ModelKernelSystem } from './systems/modelKernel';
+import { PropellerRevsSystem } from './systems/propellerRevs';
+import { DriftSystem } from './systems/drift';
+import { PositionSystem } from './systems/position';
+import { applyDueCommands, SchedulesSystem } from './systems/schedules';
+
+export type { WorldColumns } from '../worldColumns';
+export type { StepPilot } from './systems/pilots';
+export type { WorldState } from './state';
+
+export const DEFAULT_DT_S = 0.05;
+
+export interface WorldOptions {
+  /** Fixed step, s (default 0.05). */
+  readonly dtS?: number;
+  /**
+   * Geodesy for the position update. Omit for our own spherical formulas (the fast path);
+   * when Google Maps is the provider the app passes google.maps.geometry.spherical behind it.
+   */
+  readonly geodesy?: Geodesy;
+  /** Sea current and wind (omit for still water and still air: results are then unchanged). */
+  readonly environment?: WorldEnvironment;
+}
+
+export interface WorldEnvironment {
+  readonly current?: CurrentField;
+  /** Acts on ships whose model takes it (MMG with a windage); Nomoto ships feel no wind. */
+  readonly wind?: WindField;
+}
+
+export class World {
+  readonly dtS: number;
+  stepCount = 0;
+  private readonly store = new ShipStore();
+  // The store's components under the names the snapshot methods below read.
+  private readonly cols: ShipColumns = this.store.cols;
+  private readonly specs: ShipSpec[] = this.store.specs;
+  private readonly models: ShipModel[] = this.store.models;
+  private readonly states: Float64Array[] = this.store.states;
+  private readonly engineOrders: EngineOrder[] = this.store.engineOrders;
+  private readonly isNomoto: boolean[] = this.store.isNomoto;
+  private readonly current: CurrentField | null;
+  private readonly wind: WindField | null;
+  private readonly vec = new Float64Array(2);
+  private readonly modelKernel: ModelKernelSystem;
+  /** The step's systems, in STEP_ORDER. */
+  private readonly systems: readonly StepSystem[];
+  private readonly ownColumns = createWorldColumns();
+
+  constructor(options: WorldOptions = {}) {
+    const dtS = options.dtS ?? DEFAULT_DT_S;
+    requirePositive('dtS', dtS);
+    this.dtS = dtS;
+    this.current = options.environment?.current ?? null;
+    this.wind = options.environment?.wind ?? null;
+    const store = this.store;
+    this.modelKernel = new ModelKernelSystem(store, this.wind !== null || this.current !== null);
+    this.systems = inStepOrder({
+      pilots: new PilotsSystem(store, this),
+      avoidance: null,
+      ambient: new AmbientSystem(store, this.current, this.wind),
+      nomotoKernel: new NomotoKernelSystem(store),
+      modelKernel: this.modelKernel,
+      propellerRevs: new PropellerRevsSystem(store),
+      drift: new DriftSystem(store, this.current !== null),
+      position: new PositionSystem(store, options.geodesy),
+      schedules: new SchedulesSystem(store),
+    });
+  }
+
+  /** Simulated time, s. */
+  get tS(): number {
+    return this.stepCount * this.dtS;
+  }
+
+  get shipCount(): number {
+    return this.cols.count;
+  }
+
+  /** Adds a ship at its start; returns its index. Throws ParameterError on a bad spec. */
+  addShip(spec: ShipSpec): number {
+    const { rudder, engine } = checkShipSpec(spec);
+    const i = this.store.add(spec, rudder, engine);
+    if (!this.isNomoto[i]) this.modelKernel.addStateSize(spec.model.stateSize);
+    const c = this.cols;
+    if (this.current) {
+      this.current.velocityAt(c.latRad[i], c.lngRad[i], this.vec);
+      c.currentNorthMps[i] = this.vec[0];
+      c.currentEastMps[i] = this.vec[1];
+    }
+    applyDueCommands(this.store, this.tS, this.dtS);
+    return i;
+  }
+
+  private check(index: number): void {
+    if (!(index >= 0 && index < this.cols.count && Number.isInteger(index)))
+      throw new RangeError(`no ship ${index}`);
+  }
+
+  /** A live rudder command (e.g. from the keyboard), effective from the next step and recorded. */
+  setRudderCommand(index: number, commandRad: number): void {
+    requireFinite('commandRad', commandRad);
+    this.check(index);
+    this.store.rudder[index].give({ atS: this.tS, rad: commandRad }, this.tS);
+  }
+
+  /** The rudder commands this ship actually received (schedule and live), in scenario form. */
+  commandHistory(index: number): readonly RudderCommand[] {
+    this.check(index);
+    return this.store.rudder[index].history;
+  }
+
+  /** A live engine order (the telegraph), effective from the next step and recorded. */
+  setEngineOrder(index: number, order: EngineOrder): void {
+    this.check(index);
+    const why = engineOrderError(order, supportsAstern(this.models[index]));
+    if (why) throw new ParameterError('order', why, order);
+    this.store.engine[index].give({ atS: this.tS, order }, this.tS);
+  }
+
+  /** The engine orders this ship actually received (schedule and live), in scenario form. */
+  engineHistory(index: number): readonly EngineCommand[] {
+    this.check(index);
+    return this.store.engine[index].history;
+  }
+
+  /** Propeller revolutions in use (models with a propeller), 1/s; 0 for others. */
+  propRevPerS(index: number): number {
+    this.check(index);
+    return this.cols.propRevPerS[index];
+  }
+
+  engineOrder(index: number): EngineOrder {
+    this.check(index);
+    return this.engineOrders[index];
+  }
+
+  /** Puts ship `index` under `pilot` (null: no pilot; its schedule and live commands steer it). */
+  setAutopilot(index: number, pilot: StepPilot | null): void {
+    if (!this.specs[index]) throw new RangeError(`no ship ${index}`);
+    const s = this.store;
+    while (s.pilots.length <= index) s.pilots.push(null);
+    s.pilotCount += (pilot ? 1 : 0) - (s.pilots[index] ? 1 : 0);
+    s.pilots[index] = pilot;
+  }
+
+  autopilot(index: number): StepPilot | null {
+    return this.store.pilots[index] ?? null;
+  }
+
+  /** This world's state as copies (see WorldState); with the command histories unless told not to. */
+  exportState(withHistory = true): WorldState {
+    return exportWorldState(this.store, this.dtS, this.stepCount, withHistory);
+  }
+
+  /**
+   * Puts this world — built from the same ships (any schedules) — into state `s` (world/state.ts
+   * importWorldState); pilots: sim/packed/restore.ts.
+   */
+  importState(s: WorldState): void {
+    importWorldState(this.store, this.dtS, s);
+    this.stepCount = s.stepCount;
+  }
+
+  /** Advances every ship by one fixed step: the systems in order, then the clock. */
+  step(): void {
+    const dtS = this.dtS;
+    const tS = this.tS;
+    const endS = (this.stepCount + 1) * dtS;
+    const systems = this.systems;
+    for (let k = 0; k < systems.length; k++) systems[k].run(tS, dtS, endS);
+    this.stepCount++;
+  }
+
+  /** Advances `n` whole steps. */
+  steps(n: number): void {
+    for (let k = 0; k < n; k++) this.step();
+  }
+
+  /** Read-only view of a ship's state vector (layout in ship.ts); live, not a copy. */
+  state(index: number): Readonly<Float64Array> {
+    this.check(index);
+    return this.states[index];
+  }
+
+  /** Latitude and longitude of ship `index`, rad (no object: for loops over every ship). */
+  latRad(index: number): number {
+    this.check(index);
+    return this.cols.latRad[index];
+  }
+
+  lngRad(index: number): number {
+    this.check(index);
+    return this.cols.lngRad[index];
+  }
+
+  positionRad(index: number): { latRad: number; lngRad: number } {
+    this.check(index);
+    return { latRad: this.cols.latRad[index], lngRad: this.cols.lngRad[index] };
+  }
+
+  /**
+   * The sea current at ship `index`'s position now (north, east, m/s) into `out`, and true; false
+   * (out zeroed) in still water. For pilots that compensate set and drift (sim/autopilot).
+   */
+  currentAt(index: number, out: Float64Array): boolean {
+    this.check(index);
+    out[0] = 0;
+    out[1] = 0;
+    if (!this.current) return false;
+    this.current.velocityAt(this.cols.latRad[index], this.cols.lngRad[index], out);
+    return out[0] !== 0 || out[1] !== 0;
+  }
+
+  /**
+   * Ship `index`'s speed through the water now, m/s: for a Nomoto ship the engine-ordered speed it
+   * is making (its model's speed is only the approach speed), for the others their model's U.
+   */
+  speedThroughWaterMps(index: number): number {
+    this.check(index);
+    return this.isNomoto[index] ? this.cols.speedMps[index] : this.models[index].speedMps(this.states[index]);
+  }
+
+  rudderRad(index: number): number {
+    this.check(index);
+    return this.cols.rudderRad[index];
+  }
+
+  /** The rudder command in force (clamped to the limit), rad. */
+  rudderCommandRad(index: number): number {
+    this.check(index);
+    return this.cols.commandRad[index];
+  }
+
+  spec(index: number): ShipSpec {
+    this.check(index);
+    return this.specs[index];
+  }
+
+  shipSnapshot(index: number): ShipSnapshot {
+    this.check(index);
+    const c = this.cols;
+    const spec = this.specs[index];
+    const y = this.states[index];
+    const m = this.models[index];
+    const drift = m.driftRad(y);
+    const speed = this.speedThroughWaterMps(index);
+    const drifting = this.overGround(index, speed, y[IDX_PSI] - drift);
+    const speedKn = mpsToKn(speed);
+    const courseDeg = wrapDeg360(radToDeg(y[IDX_PSI] - drift));
+    return {
+      index,
+      name: spec.name,
+      modelType: m.type,
+      role: spec.role ?? 'own',
+      ...(spec.ghostOf === undefined ? {} : { ghostOf: spec.ghostOf }),
+      tS: this.tS,
+      latDeg: radToDeg(c.latRad[index]),
+      lngDeg: radToDeg(c.lngRad[index]),
+      northM: y[IDX_NORTH],
+      eastM: y[IDX_EAST],
+      headingDeg: wrapDeg360(radToDeg(y[IDX_PSI])),
+      courseDeg,
+      rotDegPerS: radToDeg(y[IDX_R]),
+      rudderDeg: radToDeg(c.rudderRad[index]),
+      rudderCommandDeg: radToDeg(c.commandRad[index]),
+      speedKn,
+      driftDeg: radToDeg(drift),
+      distanceRunM: c.distanceRunM[index],
+      lengthM: spec.lengthM,
+      breadthM: spec.breadthM,
+      sogKn: drifting ? this.vec[0] : speedKn,
+      cogDeg: drifting ? this.vec[1] : courseDeg,
+      engineOrder: this.engineOrders[index],
+      ...(this.current || this.wind ? this.ambientReadout(index) : {}),
+    };
+  }
+
+  /** Wind (from) and current (to) at ship i in display units, for the snapshot of a world with an environment. */
+  private ambientReadout(i: number): {
+    windKn: number;
+    windFromDeg: number;
+    currentKn: number;
+    currentToDeg: number;
+  } {
+    const cN = this.cols.currentNorthMps[i];
+    const cE = this.cols.currentEastMps[i];
+    const w = this.wind;
+    return {
+      // The wind's direction is steady; its gusts change the speed only (sim/environment/wind.ts).
+      windKn: w ? mpsToKn(w.speedAt(this.tS)) : 0,
+      windFromDeg: w ? wrapDeg360(radToDeg(w.fromRad)) : 0,
+      currentKn: mpsToKn(Math.sqrt(cN * cN + cE * cE)),
+      currentToDeg: wrapDeg360(radToDeg(Math.atan2(cE, cN))),
+    };
+  }
+
+  /**
+   * Where there is a current at ship i: its speed (kn) and course (°, [0, 360)) over ground into
+   * vec[0], vec[1], and true. False where the current is nil: over ground is through the water.
+   */
+  private overGround(i: number, speedMps: number, courseRad: number): boolean {
+    const cN = this.cols.currentNorthMps[i];
+    const cE = this.cols.currentEastMps[i];
+    if (cN === 0 && cE === 0) return false;
+    const vN = speedMps * Math.cos(courseRad) + cN;
+    const vE = speedMps * Math.sin(courseRad) + cE;
+    this.vec[0] = mpsToKn(Math.sqrt(vN * vN + vE * vE));
+    this.vec[1] = wrapDeg360(radToDeg(Math.atan2(vE, vN)));
+    return true;
+  }
+
+  /**
+   * Ship i's velocity over ground now (north, east, m/s) into `out`, allocating nothing: its
+   * speed through the water (the engine-ordered speed of a Nomoto ship) along its course through
+   * the water (heading − drift), plus the current where it is. What CPA/TCPA and SOG/COG use.
+   */
+  velocityOverGroundMps(i: number, out: Float64Array): Float64Array {
+    this.check(i);
+    const y = this.states[i];
+    const speed = this.speedThroughWaterMps(i);
+    const chi = y[IDX_PSI] - this.models[i].driftRad(y);
+    const cN = this.cols.currentNorthMps[i];
+    const cE = this.cols.currentEastMps[i];
+    out[0] = speed * Math.cos(chi);
+    out[1] = speed * Math.sin(chi);
+    // Only where there is a current, so still-water figures stay bit for bit what they were.
+    if (cN !== 0 || cE !== 0) {
+      out[0] += cN;
+      out[1] += cE;
+    }
+    return out;
+  }
+
+  snapshot(): WorldSnapshot {
+    const ships: ShipSnapshot[] = [];
+    for (let i = 0; i < this.cols.count; i++) ships.push(this.shipSnapshot(i));
+    return { tS: this.tS, stepCount: this.stepCount, ships };
+  }
+
+  /**
+   * Every ship's snapshot values as columns (sim/worldColumns.ts), filled in place: into `out`
+   * when given (e.g. to double-buffer), else into one buffer the world owns and reuses. Field by
+   * field the same numbers as `shipSnapshot(i)`; nothing is allocated per ship (only when the
+   * ship count outgrows the buffer). Ship names and models: `spec(i)`.
+   */
+  columns(out: WorldColumns = this.ownColumns): WorldColumns {
+    const c = this.cols;
+    const n = c.count;
+    ensureWorldColumns(out, n);
+    out.count = n;
+    out.tS = this.tS;
+    out.stepCount = this.stepCount;
+    for (let i = 0; i < n; i++) {
+      const y = this.states[i];
+      const m = this.models[i];
+      const spec = this.specs[i];
+      const psi = y[IDX_PSI];
+      const drift = m.driftRad(y);
+      const speed = this.isNomoto[i] ? c.speedMps[i] : m.speedMps(y);
+      const drifting = this.overGround(i, speed, psi - drift);
+      out.latDeg[i] = radToDeg(c.latRad[i]);
+      out.lngDeg[i] = radToDeg(c.lngRad[i]);
+      out.northM[i] = y[IDX_NORTH];
+      out.eastM[i] = y[IDX_EAST];
+      out.headingDeg[i] = wrapDeg360(radToDeg(psi));
+      out.courseDeg[i] = wrapDeg360(radToDeg(psi - drift));
+      out.rotDegPerS[i] = radToDeg(y[IDX_R]);
+      out.rudderDeg[i] = radToDeg(c.rudderRad[i]);
+      out.rudderCommandDeg[i] = radToDeg(c.commandRad[i]);
+      out.speedKn[i] = mpsToKn(speed);
+      out.sogKn[i] = drifting ? this.vec[0] : out.speedKn[i];
+      out.cogDeg[i] = drifting ? this.vec[1] : out.courseDeg[i];
+      out.driftDeg[i] = radToDeg(drift);
+      out.distanceRunM[i] = c.distanceRunM[i];
+      out.lengthM[i] = spec.lengthM;
+      out.breadthM[i] = spec.breadthM;
+      out.own[i] = spec.role === 'traffic' ? 0 : 1;
+      out.names[i] = spec.name;
+    }
+    out.names.length = n;
+    return out;
+  }
+}
