@@ -7,10 +7,7 @@
 export const RUDDER_LIMIT_CAP_DEG = 70;
 /** Longest scenario or ship name, characters (a name is repeated in every CSV row). */
 export const MAX_NAME_LENGTH = 200;
-/**
- * Most ships in one scenario file, and in one run: the file's own and its generated traffic
- * together (the page's traffic table is tested at 5 000).
- */
+/** Most ships in one scenario file (the page's traffic table is tested at 5 000). */
 export const MAX_SHIPS = 10_000;
 /** Step bounds, s: finer than 1 ms only costs time; coarser than 1 s misses a ship's turn. */
 export const MIN_DT_S = 0.001;
@@ -40,11 +37,8 @@ export const MAX_ABS_LNG_DEG = 180;
 export const MAX_CURRENT_DRIFT_KN = 10;
 /** Strongest mean wind and largest gust, kn (beyond any wind a ship sails in). */
 export const MAX_WIND_KN = 100;
-/**
- * Most ships one scenario file's `"traffic"` may generate: the run's own limit (the file's ships and
- * the generated ones together are held to MAX_SHIPS, on the page and in the CLI alike).
- */
-export const MAX_TRAFFIC_SHIPS = MAX_SHIPS;
+/** Most ships one scenario file's `"traffic"` may generate (the CLI's scale; it is tested with 10 000). */
+export const MAX_TRAFFIC_SHIPS = 20_000;
 /**
  * Most ships the page's Generate traffic form makes: the page is built and measured for 5 000
  * ships at once (the table, the canvas and the encounter worker are tested at that size); larger fleets run from a file or the CLI.

@@ -2,15 +2,15 @@
  * Checks the schema cannot express field by field, run on a schema-valid scenario: a ship's
  * breadth against its length, each rudder command against the ship's rudder limit, and the
  * Nomoto time constant against the step (a step far above T makes RK4 blow up to NaN); and the
- * run as a whole — its ships with the generated traffic, the encounter check's cadence, a
- * duration of at least one step — so the page and the CLI take or refuse the same files.
+ * run as a whole — the encounter check's cadence, a duration of at least one step — so the page
+ * and the CLI take or refuse the same files.
  * Each problem is `path: reason` with the file's own field names.
  */
 import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/models/engine';
 import { knToMps } from '../units/units';
 import { EncounterMonitor } from '../sim/traffic/encounters';
 import { ParameterError } from '../sim/validation';
-import { MAX_BREADTH_TO_LENGTH, MAX_SHIPS } from './scenarioLimits';
+import { MAX_BREADTH_TO_LENGTH } from './scenarioLimits';
 import type { Scenario } from './scenarioSchema';
 
 /** Shortest Nomoto time constant per step: RK4 is stable up to T ≈ dt / 2.8; at T = dt it is still accurate to ~2 % per step. */
@@ -18,14 +18,9 @@ const MIN_T_PER_DT = 1;
 
 const g = (x: number) => Number(x.toPrecision(3));
 
-/** The run's rules: ships in all (the file's and the generated), check cadence, duration. */
+/** The run's rules: the encounter check's cadence, the duration. */
 function runIssues(s: Scenario): string[] {
   const out: string[] = [];
-  const generated = s.traffic?.count ?? 0;
-  if (s.ships.length + generated > MAX_SHIPS)
-    out.push(
-      `traffic.count: ${generated} generated ships with the file's ${s.ships.length} make ${s.ships.length + generated}, more than the limit of ${MAX_SHIPS} ships in one run (got ${generated})`,
-    );
   if (s.encounters?.checkEveryS !== undefined)
     try {
       new EncounterMonitor(s.encounters).stepsPerCheck(s.dtS);

@@ -1,13 +1,11 @@
 /**
  * The one loader (io/scenarioBytes.ts), bytes → scenario or the refusal: how bytes decode (BOM,
- * UTF-16, invalid UTF-8 named where), keys given twice, and the run's rules decided there (ships
- * with generated traffic, checkEveryS, a duration of at least one step).
+ * UTF-16, invalid UTF-8 named where), keys given twice, and the run's rules decided there
+ * (checkEveryS, a duration of at least one step).
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { scenarioFromBytes } from '../../../src/io/scenarioBytes';
-import { MAX_SHIPS } from '../../../src/io/scenarioLimits';
-import { trafficFleetFile } from '../../scenarioFiles';
 
 const exampleText = readFileSync('examples/vlcc-35-turn.json', 'utf8');
 const utf8 = (s: string) => new TextEncoder().encode(s);
@@ -119,20 +117,6 @@ describe('scenario loader: keys given twice', () => {
 });
 
 describe('scenario loader: the run’s rules, in one place', () => {
-  it('the file’s ships with the generated traffic are held to one limit', () => {
-    expect(
-      issues(utf8(JSON.stringify(trafficFleetFile(MAX_SHIPS - 1)))).filter((i) =>
-        i.startsWith('traffic.count'),
-      ),
-    ).toEqual([]);
-    expect(issues(utf8(JSON.stringify(trafficFleetFile(MAX_SHIPS))))).toEqual([
-      `traffic.count: ${MAX_SHIPS} generated ships with the file's 1 make ${MAX_SHIPS + 1}, more than the limit of ${MAX_SHIPS} ships in one run (got ${MAX_SHIPS})`,
-    ]);
-    expect(issues(utf8(JSON.stringify(trafficFleetFile(20_000))))[0]).toMatch(
-      /^traffic\.count: must be ≤ 10000/,
-    );
-  });
-
   it('encounters.checkEveryS must be whole steps of dtS; durationS at least one step', () => {
     expect(issues(withPatch({ encounters: { checkEveryS: 0.001 } }))).toEqual([
       'encounters.checkEveryS: must be a whole number of steps of 0.05 s (dtS) (got 0.001)',

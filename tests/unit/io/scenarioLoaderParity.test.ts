@@ -75,7 +75,7 @@ const scenario = fc.record({
     { arbitrary: fc.array(ship, { minLength: 1, maxLength: 3 }), weight: 20 },
     { arbitrary: fc.constant([] as (typeof ship extends fc.Arbitrary<infer S> ? S : never)[]), weight: 1 },
   ),
-  traffic: fc.option(fc.constantFrom(1, 3, 10_000, 20_000), { nil: undefined, freq: 2 }),
+  traffic: fc.option(fc.constantFrom(1, 3, 20_001), { nil: undefined, freq: 2 }),
   checkEveryS: fc.option(fc.constantFrom(0.001, 0.05, 0.5, 1, 0.07, 3601), { nil: undefined, freq: 2 }),
 });
 
