@@ -1,11 +1,15 @@
 /**
  * Checks the schema cannot express field by field, run on a schema-valid scenario: a ship's
  * breadth against its length, each rudder command against the ship's rudder limit, and the
- * Nomoto time constant against the step (a step far above T makes RK4 blow up to NaN).
+ * Nomoto time constant against the step (a step far above T makes RK4 blow up to NaN); and the
+ * run as a whole — the encounter check's cadence, a duration of at least one step — so the page
+ * and the CLI take or refuse the same files.
  * Each problem is `path: reason` with the file's own field names.
  */
 import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/models/engine';
 import { knToMps } from '../units/units';
+import { EncounterMonitor } from '../sim/traffic/encounters';
+import { ParameterError } from '../sim/validation';
 import { MAX_BREADTH_TO_LENGTH } from './scenarioLimits';
 import type { Scenario } from './scenarioSchema';
 
@@ -14,8 +18,25 @@ const MIN_T_PER_DT = 1;
 
 const g = (x: number) => Number(x.toPrecision(3));
 
-export function crossFieldIssues(s: Scenario): string[] {
+/** The run's rules: the encounter check's cadence, the duration. */
+function runIssues(s: Scenario): string[] {
   const out: string[] = [];
+  if (s.encounters?.checkEveryS !== undefined)
+    try {
+      new EncounterMonitor(s.encounters).stepsPerCheck(s.dtS);
+    } catch (e) {
+      if (!(e instanceof ParameterError)) throw e;
+      out.push(`encounters.checkEveryS: ${e.reason} (dtS) (got ${s.encounters.checkEveryS})`);
+    }
+  if (s.durationS !== undefined && s.durationS < s.dtS)
+    out.push(
+      `durationS: must be at least one step, dtS = ${s.dtS} s (shorter, the run is only its t = 0 row) (got ${s.durationS})`,
+    );
+  return out;
+}
+
+export function crossFieldIssues(s: Scenario): string[] {
+  const out: string[] = runIssues(s);
   s.ships.forEach((ship, i) => {
     const at = `ships[${i}]`;
     const maxB = MAX_BREADTH_TO_LENGTH * ship.lengthM;
