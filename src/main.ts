@@ -19,6 +19,7 @@ import type { MapView } from './map/mapView';
 import { createMapView, switchMapView, type MapViewResult } from './map/provider';
 import { nullMapView } from './map/nullMapView';
 import { mountControls } from './ui/controls/controlsPanel';
+import { createSteeringInputs } from './input/steeringInputs';
 import { mountInputPanel } from './ui/form/inputPanel';
 import { showMapNotice } from './ui/mapNotice';
 import { mountReadouts } from './ui/readouts';
@@ -41,7 +42,7 @@ import type { KeptRun } from './app/land/lateLandCheck';
 import { LateLand } from './app/land/lateLandPage';
 import { LAND_UNCHECKED } from './app/land/lateLandAnswer';
 import { mountTrafficPanels } from './ui/traffic/trafficPanels';
-import { isOwnShip } from './sim/snapshotAccess';
+import { isOwnShip, shipOf } from './sim/snapshotAccess';
 import type { WorldSnapshot } from './sim/ship';
 import { mountAutopilotPanel } from './ui/autopilotPanel';
 import { createReplay, replaySource } from './app/replay/replay';
@@ -69,28 +70,9 @@ const form = mountInputPanel($('inputs'));
 const fleet = mountFleetList($('inputs'));
 const readouts = mountReadouts($('readouts'));
 const charts = createCharts($('charts'), { exports: { csv: chartCsv, download: downloadBlob } });
-let controls: { poll(nowMs: number): void } | null = null;
-
 const controller = new Controller({
   map: () => mapView,
-  charts,
-  readouts,
-  poll: (now) => controls?.poll(now),
   notify,
-  stateChanged: (s: RunState) => {
-    toolbar.setState(s, form.isValid(), form.problem());
-    // A start or reset clears the map's annotations: the drawn route stays on show.
-    if (routeAnnotations.length > 0) mapView.setAnnotations(routeAnnotations);
-    form.setRunning(s !== 'idle');
-    fleet.setEnabled(s === 'idle');
-  },
-  helmChanged: (helm) => {
-    // The field shows the command as the ship took it (not while the user is typing in it).
-    form.setRudderLimit(Number(helm.maxDeg.toFixed(6)));
-    form.setRudderHeld(helm.heldBy !== null);
-    const el = form.element('rudderCommandDeg');
-    if (document.activeElement !== el) form.set('rudderCommandDeg', Number(helm.commandDeg.toFixed(1)));
-  },
   queueChanged: (ships) => fleet.render(ships),
   follow: (on) => toolbar.setFollow(on),
   timeScaleChanged: (s) => toolbar.setTimeScale(s),
@@ -99,6 +81,42 @@ const controller = new Controller({
     return { widthPx: box.width, heightPx: box.height };
   },
 });
+
+// ---- The views subscribe to the run's event stream (app/run/runEvents.ts); none reads the World.
+const run = controller.events;
+run.on('frame', (e) => {
+  // A run's first frame or a replay's jump: the trail and the graphs start again from here.
+  if (e.restarted) {
+    mapView.clear();
+    charts.reset();
+  }
+  mapView.update(e.frame);
+  charts.record(e.frame);
+  if (!e.catchUp) readouts.update(shipOf(e.frame, 0) ?? null, e.own.fromStartM, e.own.rudderMaxDeg);
+});
+run.on('runEnded', () => {
+  mapView.clear();
+  charts.reset();
+  readouts.update(null, 0, controller.helm().maxDeg);
+});
+run.on('afterFrame', () => charts.render());
+run.on('state', ({ state: s }: { state: RunState }) => {
+  toolbar.setState(s, form.isValid(), form.problem());
+  // A start or reset clears the map's annotations: the drawn route stays on show.
+  if (routeAnnotations.length > 0) mapView.setAnnotations(routeAnnotations);
+  form.setRunning(s !== 'idle');
+  fleet.setEnabled(s === 'idle');
+});
+run.on('helm', ({ helm }) => {
+  // The field shows the command as the ship took it (not while the user is typing in it).
+  form.setRudderLimit(Number(helm.maxDeg.toFixed(6)));
+  form.setRudderHeld(helm.heldBy !== null);
+  const el = form.element('rudderCommandDeg');
+  if (document.activeElement !== el) form.set('rudderCommandDeg', Number(helm.commandDeg.toFixed(1)));
+});
+// The input layer reads the gamepads on the loop's tick, before the frame's steps.
+const steering = createSteeringInputs(window, controller, localStorage);
+run.on('beforeFrame', ({ nowMs }) => steering.poll(nowMs));
 
 // The own ship's autopilot: heading hold, a route drawn on the map, off.
 let routeAnnotations: MapAnnotation[] = [];
@@ -121,7 +139,10 @@ const autopilot = mountAutopilotPanel(autopilotBox, {
     mapView.setAnnotations(routeAnnotations);
   },
 });
-window.setInterval(() => autopilot.update(controller.state !== 'idle', controller.autopilotStatus()), 250);
+const showAutopilot = () => autopilot.update(controller.state !== 'idle', controller.autopilotStatus());
+run.on('frame', showAutopilot);
+run.on('state', showAutopilot);
+run.on('helm', showAutopilot);
 
 // Replay with a timeline: the run so far, or the loaded file.
 let loadedScenario: Scenario | null = null;
@@ -137,7 +158,8 @@ const replay = createReplay({
   notify,
 });
 const replayPanel = mountReplayTimeline(replayBox, replay.handlers);
-window.setInterval(() => replayPanel.update(replay.tick()), 100);
+// On the loop's tick, not a timer: the timeline follows the run, and a replay stops at its end.
+run.on('afterFrame', () => replayPanel.update(replay.tick()));
 
 // Imports: a GPX route for the autopilot; AIS CSV tracks replayed as traffic.
 const importsBox = document.createElement('div');
@@ -376,7 +398,7 @@ function mapOptions(s: MapSettings) {
 // NMEA 0183 / AIS out to the bridge: off unless Settings or ?nmea= gives an address.
 const nmea = mountNmeaPageLink({
   light: mountNmeaStatus($('settings').parentElement ?? document.body),
-  snapshot: () => controller.currentSnapshot,
+  events: controller.events,
   notify,
   clearProblem: () => {
     if (errorBanner.textContent?.startsWith('NMEA bridge')) errorBanner.textContent = '';
@@ -463,7 +485,8 @@ void createMapView($('map'), mapOptions(loadMapSettings()))
   // A run saved before its file's late coastline check came back unchecked: checked now.
   .then(() => lateLand.checkRestored());
 
-controls = mountControls($('controls'), controller, localStorage);
+const controls = mountControls($('controls'), controller, steering, localStorage);
+run.on('afterFrame', () => controls.show());
 const trials = mountTrialPanel($('trials'), {
   controller,
   form,

@@ -742,6 +742,20 @@ export class World {
       out.sogKn[i] = drifting ? this.vec[0] : out.speedKn[i];
       out.cogDeg[i] = drifting ? this.vec[1] : out.courseDeg[i];
       out.driftDeg[i] = radToDeg(drift);
+      out.latRad[i] = c.latRad[i];
+      out.lngRad[i] = c.lngRad[i];
+      out.headingRad[i] = psi;
+      // As velocityOverGroundMps: through the water along ψ − β, plus the current only where there is one.
+      let vN = speed * Math.cos(psi - drift);
+      let vE = speed * Math.sin(psi - drift);
+      const cN = c.currentNorthMps[i];
+      const cE = c.currentEastMps[i];
+      if (cN !== 0 || cE !== 0) {
+        vN += cN;
+        vE += cE;
+      }
+      out.vNorthMps[i] = vN;
+      out.vEastMps[i] = vE;
       out.distanceRunM[i] = c.distanceRunM[i];
       out.lengthM[i] = spec.lengthM;
       out.breadthM[i] = spec.breadthM;

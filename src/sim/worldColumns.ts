@@ -1,7 +1,9 @@
 /**
  * A columnar snapshot of the world for the page: one Float64Array per shown quantity, indexed
  * by ship, filled in place by `World.columns()` each frame — no object per ship per frame.
- * Values and units are exactly those of `ShipSnapshot` (sim/ship.ts) field by field.
+ * Display values and units are exactly those of `ShipSnapshot` (sim/ship.ts) field by field; beside
+ * them the SI values the encounter monitor reads (position and heading in radians, velocity over
+ * ground in m/s), so no reader converts back.
  * Arrays may be longer than `count` (capacity); entries from `count` on are stale. When ships
  * are added beyond the capacity the arrays are replaced, so read them from this object each
  * frame rather than keeping the arrays themselves.
@@ -30,14 +32,20 @@ export interface WorldColumns {
   /** Speed over ground, kn; course over ground, [0, 360). */
   sogKn: Float64Array;
   cogDeg: Float64Array;
+  /** SI, beside the display columns: position and heading ψ, rad; velocity over ground (north, east), m/s. */
+  latRad: Float64Array;
+  lngRad: Float64Array;
+  headingRad: Float64Array;
+  vNorthMps: Float64Array;
+  vEastMps: Float64Array;
   /** 1 for an own ship (role "own", the default), 0 for traffic. */
   own: Uint8Array;
   /** Ship names by index (the specs' strings, not copies). */
   names: string[];
 }
 
-/** The column names of WorldColumns (each a Float64Array). */
-export const WORLD_COLUMN_NAMES = [
+/** The display columns of WorldColumns (each a Float64Array), named as ShipSnapshot's fields. */
+export const DISPLAY_COLUMN_NAMES = [
   'latDeg',
   'lngDeg',
   'northM',
@@ -55,6 +63,12 @@ export const WORLD_COLUMN_NAMES = [
   'sogKn',
   'cogDeg',
 ] as const;
+
+/** The SI columns beside them. */
+export const SI_COLUMN_NAMES = ['latRad', 'lngRad', 'headingRad', 'vNorthMps', 'vEastMps'] as const;
+
+/** Every Float64Array column of WorldColumns. */
+export const WORLD_COLUMN_NAMES = [...DISPLAY_COLUMN_NAMES, ...SI_COLUMN_NAMES] as const;
 
 export function createWorldColumns(capacity = 0): WorldColumns {
   const c = {

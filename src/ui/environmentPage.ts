@@ -16,11 +16,13 @@ export interface EnvironmentPage {
 
 export function mountEnvironmentPage(container: HTMLElement, controller: Controller): EnvironmentPage {
   const telegraph = mountTelegraphPanel(container, (order) => controller.setEngineOrder(order, 'control'));
-  controller.telegraph.onChange((v) => telegraph.show(v));
+  telegraph.show(controller.telegraph.view());
+  controller.events.on('telegraph', (e) => telegraph.show(e.telegraph));
   const env = mountEnvironmentPanel(container, (texts) => controller.environment.apply(texts));
   controller.environment.onChange((e) => env.show(e));
   // The run keeps the environment it started with.
-  window.setInterval(() => env.setRunning(controller.state !== 'idle'), 250);
+  env.setRunning(controller.state !== 'idle');
+  controller.events.on('state', (e) => env.setRunning(e.state !== 'idle'));
   return {
     formChanged(model) {
       if (controller.state === 'idle') controller.telegraph.setIdleAstern(model.type === 'mmg');

@@ -1,17 +1,18 @@
 /**
  * Wires the NMEA link (nmeaLink.ts) into the page: the address from `?nmea=` (this page load only)
  * or else the one saved in Settings; the status light in the header; a loud message once when the
- * bridge cannot be reached or the connection drops; and a tick every animation frame, after the
- * simulation loop's (it was started first), so the sentences follow the run's simulated time.
+ * bridge cannot be reached or the connection drops; and a tick on each live frame record of the
+ * run's event stream (app/run/runEvents.ts), so the sentences follow the run's simulated time.
  */
 import { parseBridgeUrl } from '../../io/nmea/bridgeUrl';
-import type { WorldSnapshot } from '../../sim/ship';
+import type { RunEvents } from '../run/runEvents';
 import { NmeaLink, type NmeaLinkStatus } from './nmeaLink';
 
 export interface NmeaPageLinkOptions {
   /** The status light (ui/nmeaStatus.ts). */
   readonly light: { show(s: NmeaLinkStatus): void };
-  snapshot(): WorldSnapshot | null;
+  /** The run's event stream: the link sends from each live frame record. */
+  readonly events: Pick<RunEvents, 'on'>;
   notify(message: string, kind?: 'info' | 'error'): void;
   /** Takes this link's outage message off the error banner once connected again. */
   clearProblem(): void;
@@ -59,11 +60,9 @@ export function mountNmeaPageLink(o: NmeaPageLinkOptions): NmeaPageLink {
   };
   const initialUrl = new URLSearchParams(o.search).get('nmea') ?? o.savedUrl;
   apply(initialUrl);
-  const frame = () => {
-    link.tick(o.snapshot());
-    requestAnimationFrame(frame);
-  };
-  requestAnimationFrame(frame);
+  o.events.on('frame', (e) => {
+    if (!e.catchUp) link.tick(e.frame);
+  });
   window.__mtsNmea = link;
   return { link, initialUrl, apply };
 }

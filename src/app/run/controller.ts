@@ -1,8 +1,10 @@
 /**
  * The run: composes the state machine (runState.ts), the one command path (helm.ts), what is
  * recorded (recording.ts) and trials (trials.ts) around the frame loop, builds the world from the
- * form (through the same scenario validation as files and the CLI), and publishes each frame's
- * snapshot to the map, charts and readouts, which only read it.
+ * form (through the same scenario validation as files and the CLI), and publishes the run's one
+ * event stream (`events`, runEvents.ts): runStarted/runEnded with a run id it counts, a frame
+ * record per frame, state, helm, telegraph and alarms. The map, charts, readouts and panels
+ * subscribe and only read; none of them reads the World.
  */
 import type { CommandSource, HelmView, SimCommands } from './commands';
 import { DEFAULT_DT_S } from '../../sim/world';
@@ -15,6 +17,8 @@ import { Telegraph, type EngineSource } from './telegraph';
 import { EnvironmentSettings } from '../form/environmentSettings';
 import { describeTrial, type LiveTrialResult, type TrialRequest } from '../trials/liveTrial';
 import { SimLoop, isTimeScale, nextTimeScale } from './loop';
+import { RunEvents } from './runEvents';
+import type { AlarmEvent } from '../traffic/alarms';
 import { RunRecording } from '../record/recording';
 import { restoredWorld, takeRunCheckpoint, type RunCheckpoint } from '../persist/runRestore';
 import { RunStateMachine, type RunState } from './runState';
@@ -63,20 +67,15 @@ export interface OwnRecord {
   readonly truncated: boolean;
 }
 
+/**
+ * What the controller asks of the page. What it announces (frames, state, helm, …) is not here:
+ * views subscribe to `Controller.events` instead.
+ */
 export interface ControllerViews {
+  /** The map now: its geodesy for a new world, annotations and the trial's picture (not frames). */
   map(): MapView;
-  charts: { record(s: WorldSnapshot): void; render(): void; reset(): void };
-  readouts: {
-    update(s: WorldSnapshot['ships'][number] | null, fromStartM: number, rudderMaxDeg: number): void;
-  };
-  /** Per-frame hook for input polling (gamepads). */
-  poll(nowMs: number): void;
   /** Shows a message to the user; kind "error" for refused actions. */
   notify(message: string, kind?: 'info' | 'error'): void;
-  /** State changed: toolbar labels, form read-only, etc. */
-  stateChanged(state: RunState): void;
-  /** The helm as published changed (command, limit, who holds it): the form field and panels show it. */
-  helmChanged(helm: HelmView): void;
   /** The queued ships changed (the "Other ships" list). */
   queueChanged(ships: readonly ScenarioShip[]): void;
   follow(on: boolean): void;
@@ -101,6 +100,8 @@ export class Controller implements SimCommands {
   readonly telegraph = new Telegraph();
   /** Current and wind for the next Start (the Environment panel; a loaded file's). */
   readonly environment = new EnvironmentSettings();
+  /** The run's one event stream: views subscribe here (the controller alone fires). */
+  readonly events = new RunEvents();
   private readonly run: RunStateMachine;
   private readonly helmPath = new Helm();
   private readonly recording = new RunRecording();
@@ -109,6 +110,11 @@ export class Controller implements SimCommands {
   private world: World | null = null;
   private scenario: Scenario | null = null;
   private snapshot: WorldSnapshot | null = null;
+  /** The run going now (0: none) and the id the next one gets: Start, a restore, a replay. */
+  private runIdNow = 0;
+  private lastRunId = 0;
+  /** The next frame starts the picture's history again (a run's first frame, a jump). */
+  private historyRestarts = false;
   private following = false;
   /** The own ships' autopilot is on (ownAutopilot.ts), and the command you had given before it. */
   private autopilotOn = false;
@@ -126,7 +132,7 @@ export class Controller implements SimCommands {
     this.queue = new ShipQueue((ships) => views.queueChanged(ships));
     this.run = new RunStateMachine((s) => {
       this.loop.paused = s !== 'running';
-      views.stateChanged(s);
+      this.events.fire('state', { state: s });
     });
     this.trials = new TrialRunner(
       this.helmPath,
@@ -134,14 +140,14 @@ export class Controller implements SimCommands {
       (order) => this.telegraph.order('trial', order),
     );
     this.loop = new SimLoop({
-      beforeSteps: (now) => views.poll(now),
+      beforeSteps: (nowMs) => this.events.fire('beforeFrame', { nowMs }),
       afterStep: (w) => {
         this.recording.afterStep(w);
         this.trials.observe(w);
       },
-      afterSteps: (_now, steps) => {
+      afterSteps: (nowMs, steps) => {
         if (this.world && (steps > 0 || !this.snapshot)) this.publish();
-        views.charts.render();
+        this.events.fire('afterFrame', { nowMs });
       },
       dropped: (droppedS, caughtUpS) =>
         views.notify(
@@ -153,7 +159,13 @@ export class Controller implements SimCommands {
         views.notify(`Drawing a frame failed (${(e as Error).message}); the simulation goes on.`, 'error');
       },
     });
+    this.telegraph.onChange((telegraph) => this.events.fire('telegraph', { telegraph }));
     this.loop.run();
+  }
+
+  /** The run going now (0 before a start and after a reset): frames and alarms carry it. */
+  get runId(): number {
+    return this.runIdNow;
   }
 
   get state(): RunState {
@@ -401,8 +413,6 @@ export class Controller implements SimCommands {
   startScenario(scenario: Scenario, stepCount: number, paused = false, from?: RunCheckpoint): void {
     if (this.state !== 'idle') this.reset();
     const map = this.views.map();
-    map.clear();
-    this.views.charts.reset();
     map.setAnnotations([]);
     const restore = from && from.stepCount <= stepCount ? from : undefined;
     const world = restore
@@ -410,7 +420,11 @@ export class Controller implements SimCommands {
       : buildWorld(scenario, { geodesy: map.geodesy });
     // the CLI's columns: sog_kn,cog_deg once the scenario has an environment (io/trackCsv.ts)
     this.recording.start(world, scenario.environment !== undefined);
-    // Fast-forward in 1 s chunks so the trail and the graphs get their history.
+    const runScenario = restore?.scenario ?? scenario;
+    this.runIdNow = ++this.lastRunId;
+    this.historyRestarts = true;
+    this.events.fire('runStarted', { runId: this.runIdNow });
+    // Fast-forward in 1 s chunks so the trail and the graphs get their history (catch-up frames).
     const chunk = Math.round(1 / world.dtS);
     while (world.stepCount < stepCount) {
       const n = Math.min(chunk, stepCount - world.stepCount);
@@ -418,12 +432,10 @@ export class Controller implements SimCommands {
         world.step();
         this.recording.afterStep(world);
       }
-      const s = new ColumnarSnapshot(world);
-      map.update(s);
-      this.views.charts.record(s);
+      this.publishFrame(world, runScenario, true);
     }
     this.world = world;
-    this.scenario = restore?.scenario ?? scenario;
+    this.scenario = runScenario;
     this.autopilotOn = restore?.autopilotOn ?? false;
     if (restore) {
       this.manualDegBeforePilot = restore.manualDegBeforePilot;
@@ -449,11 +461,10 @@ export class Controller implements SimCommands {
     this.world = null;
     this.scenario = null;
     this.snapshot = null;
-    const map = this.views.map();
-    map.setAnnotations([]);
-    map.clear();
-    this.views.charts.reset();
-    this.views.readouts.update(null, 0, this.helmPath.view().maxDeg);
+    this.views.map().setAnnotations([]);
+    const ended = this.runIdNow;
+    this.runIdNow = 0;
+    if (ended !== 0) this.events.fire('runEnded', { runId: ended });
     this.run.dispatch('reset');
     this.publishHelm();
   }
@@ -472,10 +483,8 @@ export class Controller implements SimCommands {
     const w = this.world;
     if (!w) return;
     move(w);
-    const map = this.views.map();
-    map.clear();
-    this.views.charts.reset();
     this.recording.start(w, this.scenario?.environment !== undefined);
+    this.historyRestarts = true;
     this.publish();
   }
 
@@ -594,27 +603,46 @@ export class Controller implements SimCommands {
     if (last && last.commandDeg === h.commandDeg && last.maxDeg === h.maxDeg && last.heldBy === h.heldBy)
       return;
     this.shownHelm = h;
-    this.views.helmChanged(h);
+    this.events.fire('helm', { helm: h });
+  }
+
+  /**
+   * New encounter events of the run going now, from the encounter monitor (app/traffic): told
+   * on the run's stream, where the Alarms list and the map's markers listen.
+   */
+  publishAlarms(events: readonly AlarmEvent[], notListed: number): void {
+    if (this.runIdNow === 0 || events.length === 0) return;
+    this.events.fire('alarms', { runId: this.runIdNow, events, notListed });
   }
 
   private publish(): void {
     const w = this.world;
     if (!w || !this.scenario) return;
+    this.publishFrame(w, this.scenario, false);
+    this.publishHelm();
+    this.telegraph.publish();
+  }
+
+  /** Builds the frame record (once per frame) and tells the frame's subscribers. */
+  private publishFrame(w: World, scenario: Scenario, catchUp: boolean): void {
     // Columns for every ship, objects only for those asked for (own, selected, charted).
     const snap = new ColumnarSnapshot(w);
     this.snapshot = snap;
-    const map = this.views.map();
-    map.update(snap);
-    this.views.charts.record(snap);
     const own = snap.ship(0)!;
-    const start = this.scenario.ships[0].start;
-    const geodesy = map.geodesy ?? sphericalGeodesy;
-    const from = geodesy.computeDistanceBetween(
+    const start = scenario.ships[0].start;
+    const geodesy = this.views.map().geodesy ?? sphericalGeodesy;
+    const fromStartM = geodesy.computeDistanceBetween(
       { lat: start.latDeg, lng: start.lngDeg },
       { lat: own.latDeg, lng: own.lngDeg },
     );
-    this.views.readouts.update(own, from, radToDeg(w.spec(0).rudder.maxRad));
-    this.publishHelm();
-    this.telegraph.publish();
+    const restarted = this.historyRestarts;
+    this.historyRestarts = false;
+    this.events.fire('frame', {
+      runId: this.runIdNow,
+      frame: snap,
+      restarted,
+      catchUp,
+      own: { fromStartM, rudderMaxDeg: radToDeg(w.spec(0).rudder.maxRad) },
+    });
   }
 }

@@ -10,6 +10,7 @@
  */
 import type { ShipColumns } from '../../map/traffic/shipColumns';
 import type { ShipKinematics } from '../../sim/traffic/kinematics';
+import type { WorldColumns } from '../../sim/worldColumns';
 import { degToRad, knToMps, metresToNm, sToMin } from '../../units/units';
 
 export type TrafficRole = 'own' | 'traffic';
@@ -97,6 +98,24 @@ export function buildTrafficRows(
 }
 
 /** The encounter monitor's kinematics from the columns (rows must be world indices 0…n−1). */
+/**
+ * The encounter monitor's ShipKinematics from a frame record's SI columns (the running page): the
+ * same numbers `ShipKinematics.readWorld` reads from the World, copied, nothing allocated per ship.
+ */
+export function kinematicsFromFrame(c: WorldColumns, kin: ShipKinematics): ShipKinematics {
+  const n = c.count;
+  kin.resize(n);
+  kin.latRad.set(c.latRad.subarray(0, n));
+  kin.lngRad.set(c.lngRad.subarray(0, n));
+  kin.vNorth.set(c.vNorthMps.subarray(0, n));
+  kin.vEast.set(c.vEastMps.subarray(0, n));
+  kin.headingRad.set(c.headingRad.subarray(0, n));
+  kin.lengthM.set(c.lengthM.subarray(0, n));
+  kin.breadthM.set(c.breadthM.subarray(0, n));
+  kin.own.set(c.own.subarray(0, n));
+  return kin;
+}
+
 export function fillKinematics(
   cols: ShipColumns,
   isOwn: (row: number) => boolean,

@@ -3,15 +3,19 @@
  * "Generate traffic", the map's traffic styling (trails for own and selected ships only), ship
  * selection from the map or the table, and fitting the map to a loaded scenario.
  *
- * Data flow stays one way: once per animation frame this reads the controller's latest snapshot
- * (or, before Start, a preview of the queued ships at their starts, which it also draws on the
- * map); the table and panels are written at TABLE_HZ, not every frame. Selection and the alarm
- * setting are page state here; the only commands it gives are Pause (on an alarm, when asked) and
- * the queue edits (remove a queued ship, generated traffic).
+ * Data flow stays one way: it subscribes to the run's event stream (app/run/runEvents.ts) — each
+ * frame record, runStarted (a new encounter monitor), runEnded, the alarms — and, before Start,
+ * keeps a preview of the queued ships at their starts on the loop's afterFrame (drawn on the map
+ * too); the table and panels are written at TABLE_HZ, not every frame. It reads no World. The
+ * encounter monitor's answers go out on the run's stream (Controller.publishAlarms), where the
+ * Alarms list and the map's markers listen. Selection and the alarm setting are page state here;
+ * the only commands it gives are Pause (on an alarm, when asked) and the queue edits (remove a
+ * queued ship, generated traffic).
  */
 import type { Controller } from '../run/controller';
+import type { FrameEvent } from '../run/runEvents';
 import { toAlarmEvents, type AlarmEvent } from './alarms';
-import { buildTrafficRows, fillKinematics, TrafficRows } from './trafficRows';
+import { buildTrafficRows, fillKinematics, kinematicsFromFrame, TrafficRows } from './trafficRows';
 import { shipFromForm } from '../form/formScenario';
 import { validateScenario, ScenarioError, type Scenario, type ScenarioShip } from '../../io/scenario';
 import { scenarioShips } from '../../io/trafficScenario';
@@ -106,7 +110,9 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   let shownEvent: number | null = null;
   let lastSnapshot: WorldSnapshot | null = null;
   let lastTableMs = -Infinity;
-  let lastStep = -1;
+  /** The run whose frames come now (0: none), and a run started whose first live frame is still to come. */
+  let runId = 0;
+  let startedRun = 0;
   let styledMap: MapView | null = null;
   /** The ship style last given to the map (trailed | selected), to tell it only changes. */
   let styleKey = '';
@@ -345,21 +351,42 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     restyle();
   }
 
-  function frame(): void {
-    try {
-      tick();
-    } catch (e) {
-      console.error(e);
+  /** A live frame of the run: the picture, and the encounter monitor's cadence. */
+  function onFrame(e: FrameEvent): void {
+    if (e.catchUp) return;
+    lastSnapshot = e.frame;
+    if (startedRun === e.runId) {
+      startedRun = 0;
+      runId = e.runId;
+      onNewRun();
     }
-    requestAnimationFrame(frame);
+    const columns = e.frame.columns;
+    if (!columns) return;
+    // The monitor's cadence (every checkEveryS of simulated time, at most once a frame), not the
+    // table's. While the worker is still busy with the last check this one is skipped (counted),
+    // and the next frame tries again: checks never queue up.
+    const everyS = settings().checkEveryS ?? DEFAULT_ENCOUNTERS.checkEveryS;
+    if (columns.tS - lastCheckS >= everyS - 1e-9) {
+      if (encounters.check((k) => kinematicsFromFrame(columns, k), columns.tS)) lastCheckS = columns.tS;
+    }
   }
 
-  function tick(): void {
-    const running = controller.currentSnapshot;
+  controller.events.on('runStarted', (e) => (startedRun = e.runId));
+  controller.events.on('frame', onFrame);
+  controller.events.on('runEnded', () => {
+    runId = 0;
+    startedRun = 0;
+    lastSnapshot = null;
+  });
+  controller.events.on('alarms', (e) => {
+    if (e.runId === runId) onEvents(e.events, e.notListed);
+  });
+  controller.events.on('afterFrame', afterFrame);
+
+  /** After every loop turn: the preview before Start, a new map's styling, the table at its rate. */
+  function afterFrame(): void {
     const mapChanged = styledMap !== deps.map();
-    let snap: WorldSnapshot | null;
-    if (running) snap = running;
-    else if (controller.state === 'idle') {
+    if (controller.state === 'idle') {
       // The queue's list is a new array after every change (a loaded file, Add ship, Remove).
       if (controller.queue.list !== lastQueue) {
         const loaded = lastQueue !== null && controller.queue.list.length > 0;
@@ -377,46 +404,30 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
         deps.map().clear();
         deps.map().update(previewForMap ?? p);
       }
-      snap = p;
+      lastSnapshot = p;
       if (pendingFit && p) {
         pendingFit = false;
         selection = [];
         fitTo(p);
       }
-    } else snap = null;
-    const newRun =
-      running &&
-      (!lastSnapshot || running.stepCount < lastStep || lastSnapshot.tS > running.tS || lastStep < 0);
-    if (running === null && lastStep >= 0) lastStep = -1;
-    lastSnapshot = snap;
-    if (newRun) onNewRun();
-    if (mapChanged) restyle();
-    const world = controller.currentWorld;
-    if (running && world && running.stepCount !== lastStep) {
-      lastStep = running.stepCount;
-      // The monitor's cadence (every checkEveryS of simulated time, at most once a frame), not the
-      // table's. While the worker is still busy with the last check this one is skipped (counted),
-      // and the next frame tries again: checks never queue up.
-      const everyS = settings().checkEveryS ?? DEFAULT_ENCOUNTERS.checkEveryS;
-      if (world.tS - lastCheckS >= everyS - 1e-9) {
-        if (encounters.check((k) => k.readWorld(world), world.tS)) lastCheckS = world.tS;
-      }
     }
+    if (mapChanged) restyle();
     refreshPanels();
   }
 
-  /** A check's new events, back from the worker (its run: stale answers are dropped there). */
+  /**
+   * A check's new events, back from the worker (its run: stale answers are dropped there), named
+   * from the latest frame record and told on the run's stream.
+   */
   function onMonitorEvents(fresh: TrafficEvent[], notListed: number): void {
-    const world = controller.currentWorld;
-    if (!world) return;
-    onEvents(
-      toAlarmEvents(fresh, (i) => world.spec(i).name, nextEventId),
-      notListed,
-    );
+    const names = runId !== 0 ? lastSnapshot?.columns?.names : undefined;
+    if (!names) return;
+    const named = toAlarmEvents(fresh, (i) => names[i] ?? '', nextEventId);
+    nextEventId += named.length;
+    controller.publishAlarms(named, notListed);
   }
 
-  function onEvents(fresh: AlarmEvent[], notListed = 0): void {
-    nextEventId += fresh.length;
+  function onEvents(fresh: readonly AlarmEvent[], notListed = 0): void {
     for (const e of fresh) events.push(e);
     if (events.length > MAX_KEPT_EVENTS) events.splice(0, events.length - MAX_KEPT_EVENTS);
     alarms.add(fresh, notListed);
@@ -429,8 +440,6 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
       );
     }
   }
-
-  requestAnimationFrame(frame);
 
   return {
     scenarioLoaded,

@@ -1,21 +1,22 @@
 /**
- * The Controls panel and the page's steering inputs, mounted with one call:
+ * The Controls panel, over the page's steering inputs (input/steeringInputs.ts, which poll the
+ * gamepads on the loop's beforeFrame):
  *
- *   const controls = mountControls(document.getElementById('controls')!, commands, localStorage);
- *   // in the animation loop: controls.poll(nowMs)
+ *   const inputs = createSteeringInputs(window, commands, localStorage);
+ *   const controls = mountControls(document.getElementById('controls')!, commands, inputs, localStorage);
+ *   // after each frame: controls.show()
  *
- * It owns the keyboard handler (on window), the gamepad input (navigator.getGamepads, polled in
- * poll()), the help overlay ("?") and the disconnect banner. Input reaches the simulation only
- * through `commands` (SimCommands); while a trial's helmsman holds the helm the keyboard's rudder
- * keys and the controller do not steer, and "Active input" says so.
+ * It shows the active input, the resulting command, the pads and their settings, the help overlay
+ * ("?") and the disconnect banner; it polls nothing. While a trial's helmsman holds the helm the
+ * keyboard's rudder keys and the controller do not steer, and "Active input" says so.
  */
 import type { SimCommands } from '../../app/run/commands';
-import { DEFAULT_KEY_STEP_DEG, KEY_STEP_MAX_DEG, KEY_STEP_MIN_DEG } from '../../input/bindings';
-import { KEY_BINDINGS, type KeyAction } from '../../input/bindings';
-import { GamepadInput, type GamepadSource, type PadState } from '../../input/gamepadInput';
+import { KEY_STEP_MAX_DEG, KEY_STEP_MIN_DEG } from '../../input/bindings';
+import { KEY_BINDINGS } from '../../input/bindings';
+import type { PadState } from '../../input/gamepadInput';
 import type { KeyValueStorage } from '../../input/gamepadMapping';
 import { controllerName } from '../../input/gamepadName';
-import { KeyboardInput } from '../../input/keyboard';
+import type { SteeringInputs } from '../../input/steeringInputs';
 
 import { fmtDeg, h, setText } from './controlsDom';
 import { createBanner } from '../disconnectBanner';
@@ -25,64 +26,36 @@ import { ThrottleSettingsView } from './throttleSettings';
 import './controls.css';
 
 export interface MountedControls {
-  /** Call once per animation frame with the frame's timestamp (ms). */
-  poll(nowMs: number): void;
+  /** Shows the inputs as they are now (once per animation frame, after the frame's steps). */
+  show(): void;
   /** Opens or closes the keyboard help. */
   toggleHelp(): void;
   destroy(): void;
 }
 
-export interface MountOptions {
-  /** Where keys are listened for and gamepad events arrive (default: the container's window). */
-  readonly win?: Window;
-  /** Gamepad source (default: navigator). */
-  readonly gamepads?: GamepadSource;
-}
-
-const STEP_KEY = 'mts.controls.keyboardStepDeg.v1';
-
 export function mountControls(
   container: HTMLElement,
   commands: SimCommands,
+  inputs: SteeringInputs,
   storage: KeyValueStorage,
-  options: MountOptions = {},
 ): MountedControls {
   const doc = container.ownerDocument;
-  const win = options.win ?? (doc.defaultView as Window);
-  const nav = options.gamepads ?? (win.navigator as unknown as GamepadSource);
-  const source: GamepadSource = {
-    getGamepads: () => (typeof nav.getGamepads === 'function' ? nav.getGamepads() : []),
-  };
-
-  let active = 'Keyboard';
-  const setActive = (s: string): void => {
-    active = s;
-  };
-
-  const stepDeg = readStep(storage);
+  const win = doc.defaultView as Window;
+  const { gamepad } = inputs;
+  const stepDeg = inputs.stepDeg;
   const help = createHelpOverlay(doc, KEY_BINDINGS, stepDeg);
   const banner = createBanner(doc);
-  const keyboard = new KeyboardInput(win, commands, {
-    stepDeg,
-    onHelp: () => help.toggle(),
-    onAction: (a: KeyAction) => {
-      if (a !== 'toggleHelp') setActive('Keyboard');
-    },
-  });
-  const gamepad = new GamepadInput(win, source, commands, storage, {
-    onDisconnect: (id, heldDeg) => {
-      setActive('Keyboard (controller disconnected)');
+  inputs.listen({
+    help: () => help.toggle(),
+    disconnected: (id, heldDeg) =>
       banner.show(
         `${controllerName(id)} disconnected — rudder held at ${fmtDeg(heldDeg)}°; keyboard still steers. Plug it back in to resume.`,
-      );
-    },
-    onReconnect: () => banner.hide(),
-    onSteer: (id) => setActive(`Controller: ${controllerName(id)}`),
+      ),
+    reconnected: () => banner.hide(),
   });
-  gamepad.stepDeg = stepDeg;
 
   // ---- the panel ----
-  const activeOut = h(doc, 'output', { 'aria-label': 'Active input source', text: active });
+  const activeOut = h(doc, 'output', { 'aria-label': 'Active input source', text: inputs.active });
   const commandOut = h(doc, 'output', { 'aria-label': 'Resulting rudder command (°)', text: '0.0' });
   const stepInput = h(doc, 'input', {
     id: 'mts-key-step',
@@ -150,14 +123,8 @@ export function mountControls(
     }
     stepError.textContent = '';
     stepInput.removeAttribute('aria-invalid');
-    keyboard.stepDeg = v;
-    gamepad.stepDeg = v;
+    inputs.stepDeg = v;
     help.setStepDeg(v);
-    try {
-      storage.setItem(STEP_KEY, String(v));
-    } catch {
-      // storage blocked: the step holds for this session
-    }
   });
   picker.addEventListener('change', () => {
     gamepad.choose(picker.value === '' ? null : Number(picker.value));
@@ -205,12 +172,8 @@ export function mountControls(
     pickerRow.hidden = pads.length === 0 && !gamepad.isHolding;
   };
 
-  keyboard.enable();
-  gamepad.enable();
-
   return {
-    poll(nowMs: number) {
-      gamepad.poll(nowMs);
+    show() {
       renderList(gamepad.list());
       padView.update(gamepad.steeringPad());
       // The throttle is read only while the pad is not being mapped or calibrated.
@@ -223,28 +186,16 @@ export function mountControls(
           ? 'Automatic helmsman (trial): keyboard and controller steering off'
           : helm.heldBy
             ? `${helm.heldBy}: keyboard and controller steering off`
-            : active,
+            : inputs.active,
       );
       setText(commandOut, fmtDeg(helm.commandDeg));
     },
     toggleHelp: () => help.toggle(),
     destroy() {
-      keyboard.disable();
-      gamepad.disable();
       win.removeEventListener('keydown', onEscape);
       help.destroy();
       banner.destroy();
       section.remove();
     },
   };
-}
-
-function readStep(storage: KeyValueStorage): number {
-  try {
-    const v = Number(storage.getItem(STEP_KEY));
-    if (Number.isFinite(v) && v >= KEY_STEP_MIN_DEG && v <= KEY_STEP_MAX_DEG) return v;
-  } catch {
-    // fall through
-  }
-  return DEFAULT_KEY_STEP_DEG;
 }

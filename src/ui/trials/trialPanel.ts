@@ -83,6 +83,9 @@ function parseAngle(text: string, max: number, what: string): number | string {
   return v;
 }
 
+/** How often the running trial's progress line is rewritten, ms. */
+const PROGRESS_MS = 500;
+
 export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): TrialPanel {
   const { controller, form, notify } = deps;
   const root = el('div', { className: 'trial-panel' });
@@ -220,7 +223,16 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
 
   let last: LiveTrialResult | null = null;
   let lastFit: KtFitOutcome | null = null;
-  let progressTimer = 0;
+  /** While a trial runs: the loop turn (ms) its progress was last shown at (NaN: from the next turn). */
+  let progressAtMs: number | null = null;
+  // On the loop's tick, every PROGRESS_MS: no timer of its own.
+  controller.events.on('afterFrame', ({ nowMs }) => {
+    if (progressAtMs === null) return;
+    if (Number.isNaN(progressAtMs)) progressAtMs = nowMs;
+    if (nowMs - progressAtMs < PROGRESS_MS) return;
+    progressAtMs = nowMs;
+    showProgress();
+  });
 
   run.addEventListener('click', () => {
     const r = request();
@@ -260,13 +272,13 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
   }
 
   controller.onTrialEvent((e: TrialEvent) => {
-    window.clearInterval(progressTimer);
+    progressAtMs = null;
     if (e.type === 'started') {
       stop.disabled = false;
       resultsBox.hidden = true;
       last = null;
       status.textContent = `Running: ${describeTrial(e.request)}. The helmsman has the helm.`;
-      progressTimer = window.setInterval(showProgress, 500);
+      progressAtMs = NaN;
     } else if (e.type === 'cancelled') {
       stop.disabled = true;
       status.textContent = `Trial ${e.reason}: ${describeTrial(e.request)}. No results.`;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { World } from '../../../src/sim/world';
-import { createWorldColumns, WORLD_COLUMN_NAMES } from '../../../src/sim/worldColumns';
+import { createWorldColumns, DISPLAY_COLUMN_NAMES } from '../../../src/sim/worldColumns';
 import { createMmgModel } from '../../../src/sim/presets/index';
 import { degToRad, knToMps } from '../../../src/units/units';
 import { vlccSpec } from '../helpers';
@@ -32,7 +32,7 @@ function expectSameAsSnapshots(w: World, cols: ReturnType<World['columns']>): vo
   expect(cols.stepCount).toBe(w.stepCount);
   for (let i = 0; i < w.shipCount; i++) {
     const s = w.shipSnapshot(i);
-    for (const name of WORLD_COLUMN_NAMES) expect([name, i, cols[name][i]]).toEqual([name, i, s[name]]);
+    for (const name of DISPLAY_COLUMN_NAMES) expect([name, i, cols[name][i]]).toEqual([name, i, s[name]]);
   }
 }
 

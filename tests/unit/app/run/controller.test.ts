@@ -28,17 +28,14 @@ function page() {
   const helms: HelmView[] = [];
   const c = new Controller({
     map: () => nullMapView,
-    charts: { record() {}, render() {}, reset() {} },
-    readouts: { update() {} },
-    poll() {},
     notify() {},
-    stateChanged: (s) => states.push(s),
-    helmChanged: (h) => helms.push(h),
     queueChanged() {},
     follow() {},
     timeScaleChanged() {},
     mapSize: () => ({ widthPx: 600, heightPx: 500 }),
   });
+  c.events.on('state', ({ state }) => states.push(state));
+  c.events.on('helm', ({ helm }) => helms.push(helm));
   return { c, states, helms };
 }
 
@@ -145,12 +142,7 @@ describe('the page controller: environment and engine orders (issue 11)', () => 
     const notes: string[] = [];
     const c = new Controller({
       map: () => nullMapView,
-      charts: { record() {}, render() {}, reset() {} },
-      readouts: { update() {} },
-      poll() {},
       notify: (m) => notes.push(m),
-      stateChanged() {},
-      helmChanged() {},
       queueChanged() {},
       follow() {},
       timeScaleChanged() {},
