@@ -42,8 +42,8 @@ import type { KeptRun } from './app/land/lateLandCheck';
 import { LateLand } from './app/land/lateLandPage';
 import { LAND_UNCHECKED } from './app/land/lateLandAnswer';
 import { mountTrafficPanels } from './ui/traffic/trafficPanels';
-import { isOwnShip, shipOf } from './sim/snapshotAccess';
-import type { WorldSnapshot } from './sim/ship';
+import { isOwnShip } from './sim/frame/frameRecord';
+import type { ShipsSnapshot } from './sim/ship';
 import { mountAutopilotPanel } from './ui/autopilotPanel';
 import { createReplay, replaySource } from './app/replay/replay';
 import { mountReplayTimeline } from './ui/replayTimeline';
@@ -92,7 +92,7 @@ run.on('frame', (e) => {
   }
   mapView.update(e.frame);
   charts.record(e.frame);
-  if (!e.catchUp) readouts.update(shipOf(e.frame, 0) ?? null, e.own.fromStartM, e.own.rudderMaxDeg);
+  if (!e.catchUp) readouts.update(e.frame.ship(0) ?? null, e.own.fromStartM, e.own.rudderMaxDeg);
 });
 run.on('runEnded', () => {
   mapView.clear();
@@ -531,7 +531,7 @@ document.addEventListener('visibilitychange', () => {
 declare global {
   interface Window {
     __mts: {
-      snapshot(): WorldSnapshot | null;
+      snapshot(): ShipsSnapshot | null;
       map(): MapView;
       state(): RunState;
       chartPoints(chart: 'heading' | 'rot', shipIndex?: number): number;

@@ -18,7 +18,7 @@
  * stays among the last MAX_KEPT charted ships).
  */
 import type { WorldSnapshot } from '../sim/ship';
-import { ownShipIndices, shipCountOf, shipOf } from '../sim/snapshotAccess';
+import { ownShipIndices } from '../sim/frame/frameRecord';
 import {
   createLineChart,
   headingChartConfig,
@@ -270,7 +270,7 @@ export function createCharts(container: HTMLElement, options: ChartsPanelOptions
 
   /** The own ships (role "own", the default role), then the selected ones; MAX_CHARTED at most. */
   function chartedFrom(snapshot: WorldSnapshot): number[] {
-    const count = shipCountOf(snapshot);
+    const count = snapshot.count;
     const out: number[] = count <= SMALL_FLEET ? [...Array(count).keys()] : ownShipIndices(snapshot);
     for (const i of selected) if (i < count && !out.includes(i)) out.push(i);
     return out.slice(0, MAX_CHARTED).sort((a, b) => a - b);
@@ -287,7 +287,7 @@ export function createCharts(container: HTMLElement, options: ChartsPanelOptions
 
   /** The ship with `index` (only its object: a columnar snapshot builds no others). */
   function shipAt(snapshot: WorldSnapshot, index: number): WorldSnapshot['ships'][number] | undefined {
-    return shipOf(snapshot, index);
+    return snapshot.ship(index);
   }
 
   function relabel(e: ShipEntry): void {
@@ -305,8 +305,8 @@ export function createCharts(container: HTMLElement, options: ChartsPanelOptions
   function record(snapshot: WorldSnapshot): void {
     if (destroyed) return;
     lastSnapshot = snapshot;
-    if (chartedFor !== shipCountOf(snapshot)) {
-      chartedFor = shipCountOf(snapshot);
+    if (chartedFor !== snapshot.count) {
+      chartedFor = snapshot.count;
       setChartedNow(chartedFrom(snapshot), snapshot);
     }
     for (const index of chartedNow) {

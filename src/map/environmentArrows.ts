@@ -12,7 +12,6 @@
 import { sphericalGeodesy } from '../geo/spherical';
 import type { Geodesy, LatLngDeg } from '../geo/geodesy';
 import type { ShipSnapshot, WorldSnapshot } from '../sim/ship';
-import { shipOf } from '../sim/snapshotAccess';
 import { metresPerPixel } from './hull';
 
 export type ArrowKind = 'wind' | 'current';
@@ -94,7 +93,7 @@ export class EnvironmentArrows {
   ) {}
 
   update(snapshot: WorldSnapshot): void {
-    this.last = shipOf(snapshot, 0) ?? null;
+    this.last = snapshot.ship(0) ?? null;
     this.redraw();
   }
 

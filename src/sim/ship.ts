@@ -128,16 +128,28 @@ export interface ShipSnapshot {
   readonly currentToDeg?: number;
 }
 
+/** A plain copy of a frame record's ships (JSON-able: the page's debug handle, end-to-end tests). */
+export interface ShipsSnapshot {
+  readonly tS: number;
+  readonly stepCount: number;
+  readonly ships: readonly ShipSnapshot[];
+}
+
+/**
+ * The frame record (sim/frame/frameRecord.ts): every ship of one instant as columns (SI and display
+ * units side by side) and, on demand, as ShipSnapshot objects built from them. One shape for the
+ * running page, the idle preview, the CLI and tests. A record over the world's reused buffer is
+ * valid until the world steps again (see frameRecord.ts).
+ */
 export interface WorldSnapshot {
   readonly tS: number;
   readonly stepCount: number;
-  /** Every ship, by index. A columnar snapshot builds these objects only when asked (see below). */
+  /** Ships in this record. */
+  readonly count: number;
+  /** Every ship's values, by row (rows are world indices; `index` says which, for a partial preview). */
+  readonly columns: WorldColumns;
+  /** Ship `index`'s object (by world index), built on first ask; undefined when there is none. */
+  ship(index: number): ShipSnapshot | undefined;
+  /** Every ship's object, in row order (built once, when first read). */
   readonly ships: readonly ShipSnapshot[];
-  /**
-   * A columnar snapshot (sim/columnarSnapshot.ts) also has every ship's values as typed columns —
-   * what per-frame readers of all ships use — and one ship's object without building the rest
-   * (read them through sim/snapshotAccess.ts, which works for either kind).
-   */
-  readonly columns?: WorldColumns;
-  ship?(index: number): ShipSnapshot | undefined;
 }

@@ -48,6 +48,7 @@ import {
 import { stepNomotoShips } from './nomotoKernel';
 import { SHIP_COLUMN_NAMES, ShipColumns, type ShipColumnName } from './shipColumns';
 import { createWorldColumns, ensureWorldColumns, type WorldColumns } from './worldColumns';
+import { FrameRecord, shipFromColumns } from './frame/frameRecord';
 import { degToRad, mpsToKn, radToDeg, wrapDeg360 } from '../units/units';
 import { offsetAllRad, wrapLngRad as wrapLngRadSafe } from '../geo/spherical';
 import { requirePositive, requireFinite, ParameterError } from './validation';
@@ -148,6 +149,8 @@ export class World {
   private readonly solvers = new Map<number, Rk4>();
   private readonly geodesy: Geodesy | undefined;
   private readonly ownColumns = createWorldColumns();
+  /** shipSnapshot's row buffer (one ship's row filled, the others stale). */
+  private readonly oneShip = createWorldColumns();
   // The ship the generic RK4 right-hand side is evaluating, and its rudder ramp.
   private curModel: ShipModel | null = null;
   private curRudderRad = 0;
@@ -607,62 +610,26 @@ export class World {
     return this.specs[index];
   }
 
+  /** Ship `index` now, as an object: its row of the columns (one conversion, in fillRow), built into one. */
   shipSnapshot(index: number): ShipSnapshot {
     this.check(index);
-    const c = this.cols;
-    const spec = this.specs[index];
-    const y = this.states[index];
-    const m = this.models[index];
-    const drift = m.driftRad(y);
-    const speed = this.speedThroughWaterMps(index);
-    const drifting = this.overGround(index, speed, y[IDX_PSI] - drift);
-    const speedKn = mpsToKn(speed);
-    const courseDeg = wrapDeg360(radToDeg(y[IDX_PSI] - drift));
-    return {
-      index,
-      name: spec.name,
-      modelType: m.type,
-      role: spec.role ?? 'own',
-      ...(spec.ghostOf === undefined ? {} : { ghostOf: spec.ghostOf }),
-      tS: this.tS,
-      latDeg: radToDeg(c.latRad[index]),
-      lngDeg: radToDeg(c.lngRad[index]),
-      northM: y[IDX_NORTH],
-      eastM: y[IDX_EAST],
-      headingDeg: wrapDeg360(radToDeg(y[IDX_PSI])),
-      courseDeg,
-      rotDegPerS: radToDeg(y[IDX_R]),
-      rudderDeg: radToDeg(c.rudderRad[index]),
-      rudderCommandDeg: radToDeg(c.commandRad[index]),
-      speedKn,
-      driftDeg: radToDeg(drift),
-      distanceRunM: c.distanceRunM[index],
-      lengthM: spec.lengthM,
-      breadthM: spec.breadthM,
-      sogKn: drifting ? this.vec[0] : speedKn,
-      cogDeg: drifting ? this.vec[1] : courseDeg,
-      engineOrder: this.engineOrders[index],
-      ...(this.current || this.wind ? this.ambientReadout(index) : {}),
-    };
+    const one = this.oneShip;
+    ensureWorldColumns(one, this.cols.count);
+    this.fillHeader(one, this.cols.count);
+    this.fillRow(one, index);
+    return shipFromColumns(one, index);
   }
 
-  /** Wind (from) and current (to) at ship i in display units, for the snapshot of a world with an environment. */
-  private ambientReadout(i: number): {
-    windKn: number;
-    windFromDeg: number;
-    currentKn: number;
-    currentToDeg: number;
-  } {
+  /** Wind (from) and current (to) at ship i in display units, into its row of `out`. */
+  private fillAmbient(out: WorldColumns, i: number): void {
     const cN = this.cols.currentNorthMps[i];
     const cE = this.cols.currentEastMps[i];
     const w = this.wind;
-    return {
-      // The wind's direction is steady; its gusts change the speed only (sim/wind.ts).
-      windKn: w ? mpsToKn(w.speedAt(this.tS)) : 0,
-      windFromDeg: w ? wrapDeg360(radToDeg(w.fromRad)) : 0,
-      currentKn: mpsToKn(Math.sqrt(cN * cN + cE * cE)),
-      currentToDeg: wrapDeg360(radToDeg(Math.atan2(cE, cN))),
-    };
+    // The wind's direction is steady; its gusts change the speed only (sim/wind.ts).
+    out.windKn[i] = w ? mpsToKn(w.speedAt(this.tS)) : 0;
+    out.windFromDeg[i] = w ? wrapDeg360(radToDeg(w.fromRad)) : 0;
+    out.currentKn[i] = mpsToKn(Math.sqrt(cN * cN + cE * cE));
+    out.currentToDeg[i] = wrapDeg360(radToDeg(Math.atan2(cE, cN)));
   }
 
   /**
@@ -702,67 +669,82 @@ export class World {
     return out;
   }
 
+  /** Every ship now, in a frame record of its own (new columns: it stays as it is when the world steps). */
   snapshot(): WorldSnapshot {
-    const ships: ShipSnapshot[] = [];
-    for (let i = 0; i < this.cols.count; i++) ships.push(this.shipSnapshot(i));
-    return { tS: this.tS, stepCount: this.stepCount, ships };
+    return new FrameRecord(this.columns(createWorldColumns()));
   }
 
   /**
    * Every ship's snapshot values as columns (sim/worldColumns.ts), filled in place: into `out`
    * when given (e.g. to double-buffer), else into one buffer the world owns and reuses. Field by
-   * field the same numbers as `shipSnapshot(i)`; nothing is allocated per ship (only when the
-   * ship count outgrows the buffer). Ship names and models: `spec(i)`.
+   * field the same numbers as `shipSnapshot(i)` (both are filled by fillRow: the one place the
+   * world converts to display units); nothing is allocated per ship (only when the ship count
+   * outgrows the buffer).
    */
   columns(out: WorldColumns = this.ownColumns): WorldColumns {
-    const c = this.cols;
-    const n = c.count;
+    const n = this.cols.count;
     ensureWorldColumns(out, n);
+    this.fillHeader(out, n);
+    for (let i = 0; i < n; i++) this.fillRow(out, i);
+    out.names.length = n;
+    out.modelTypes.length = n;
+    out.engineOrders.length = n;
+    return out;
+  }
+
+  private fillHeader(out: WorldColumns, n: number): void {
     out.count = n;
     out.tS = this.tS;
     out.stepCount = this.stepCount;
-    for (let i = 0; i < n; i++) {
-      const y = this.states[i];
-      const m = this.models[i];
-      const spec = this.specs[i];
-      const psi = y[IDX_PSI];
-      const drift = m.driftRad(y);
-      const speed = this.isNomoto[i] ? c.speedMps[i] : m.speedMps(y);
-      const drifting = this.overGround(i, speed, psi - drift);
-      out.latDeg[i] = radToDeg(c.latRad[i]);
-      out.lngDeg[i] = radToDeg(c.lngRad[i]);
-      out.northM[i] = y[IDX_NORTH];
-      out.eastM[i] = y[IDX_EAST];
-      out.headingDeg[i] = wrapDeg360(radToDeg(psi));
-      out.courseDeg[i] = wrapDeg360(radToDeg(psi - drift));
-      out.rotDegPerS[i] = radToDeg(y[IDX_R]);
-      out.rudderDeg[i] = radToDeg(c.rudderRad[i]);
-      out.rudderCommandDeg[i] = radToDeg(c.commandRad[i]);
-      out.speedKn[i] = mpsToKn(speed);
-      out.sogKn[i] = drifting ? this.vec[0] : out.speedKn[i];
-      out.cogDeg[i] = drifting ? this.vec[1] : out.courseDeg[i];
-      out.driftDeg[i] = radToDeg(drift);
-      out.latRad[i] = c.latRad[i];
-      out.lngRad[i] = c.lngRad[i];
-      out.headingRad[i] = psi;
-      // As velocityOverGroundMps: through the water along ψ − β, plus the current only where there is one.
-      let vN = speed * Math.cos(psi - drift);
-      let vE = speed * Math.sin(psi - drift);
-      const cN = c.currentNorthMps[i];
-      const cE = c.currentEastMps[i];
-      if (cN !== 0 || cE !== 0) {
-        vN += cN;
-        vE += cE;
-      }
-      out.vNorthMps[i] = vN;
-      out.vEastMps[i] = vE;
-      out.distanceRunM[i] = c.distanceRunM[i];
-      out.lengthM[i] = spec.lengthM;
-      out.breadthM[i] = spec.breadthM;
-      out.own[i] = spec.role === 'traffic' ? 0 : 1;
-      out.names[i] = spec.name;
+    out.ambient = this.current !== null || this.wind !== null;
+  }
+
+  /** Ship i's row of `out`: SI values copied, display values converted (here only). */
+  private fillRow(out: WorldColumns, i: number): void {
+    const c = this.cols;
+    const y = this.states[i];
+    const m = this.models[i];
+    const spec = this.specs[i];
+    const psi = y[IDX_PSI];
+    const drift = m.driftRad(y);
+    const speed = this.isNomoto[i] ? c.speedMps[i] : m.speedMps(y);
+    const drifting = this.overGround(i, speed, psi - drift);
+    out.latDeg[i] = radToDeg(c.latRad[i]);
+    out.lngDeg[i] = radToDeg(c.lngRad[i]);
+    out.northM[i] = y[IDX_NORTH];
+    out.eastM[i] = y[IDX_EAST];
+    out.headingDeg[i] = wrapDeg360(radToDeg(psi));
+    out.courseDeg[i] = wrapDeg360(radToDeg(psi - drift));
+    out.rotDegPerS[i] = radToDeg(y[IDX_R]);
+    out.rudderDeg[i] = radToDeg(c.rudderRad[i]);
+    out.rudderCommandDeg[i] = radToDeg(c.commandRad[i]);
+    out.speedKn[i] = mpsToKn(speed);
+    out.sogKn[i] = drifting ? this.vec[0] : out.speedKn[i];
+    out.cogDeg[i] = drifting ? this.vec[1] : out.courseDeg[i];
+    out.driftDeg[i] = radToDeg(drift);
+    out.latRad[i] = c.latRad[i];
+    out.lngRad[i] = c.lngRad[i];
+    out.headingRad[i] = psi;
+    // As velocityOverGroundMps: through the water along ψ − β, plus the current only where there is one.
+    let vN = speed * Math.cos(psi - drift);
+    let vE = speed * Math.sin(psi - drift);
+    const cN = c.currentNorthMps[i];
+    const cE = c.currentEastMps[i];
+    if (cN !== 0 || cE !== 0) {
+      vN += cN;
+      vE += cE;
     }
-    out.names.length = n;
-    return out;
+    out.vNorthMps[i] = vN;
+    out.vEastMps[i] = vE;
+    out.distanceRunM[i] = c.distanceRunM[i];
+    out.lengthM[i] = spec.lengthM;
+    out.breadthM[i] = spec.breadthM;
+    out.index[i] = i;
+    out.ghostOf[i] = spec.ghostOf ?? -1;
+    if (out.ambient) this.fillAmbient(out, i);
+    out.own[i] = spec.role === 'traffic' ? 0 : 1;
+    out.names[i] = spec.name;
+    out.modelTypes[i] = m.type;
+    out.engineOrders[i] = this.engineOrders[i];
   }
 }

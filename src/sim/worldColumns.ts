@@ -1,9 +1,13 @@
+import type { EngineOrder } from './engine';
+
 /**
  * A columnar snapshot of the world for the page: one Float64Array per shown quantity, indexed
  * by ship, filled in place by `World.columns()` each frame — no object per ship per frame.
  * Display values and units are exactly those of `ShipSnapshot` (sim/ship.ts) field by field; beside
  * them the SI values the encounter monitor reads (position and heading in radians, velocity over
- * ground in m/s), so no reader converts back.
+ * ground in m/s), so no reader converts back — and what else a ship's ShipSnapshot holds (index,
+ * ghost, model, engine order, wind and current), so its object is built from the columns alone
+ * (sim/frame/frameRecord.ts), never converted a second time.
  * Arrays may be longer than `count` (capacity); entries from `count` on are stale. When ships
  * are added beyond the capacity the arrays are replaced, so read them from this object each
  * frame rather than keeping the arrays themselves.
@@ -38,10 +42,24 @@ export interface WorldColumns {
   headingRad: Float64Array;
   vNorthMps: Float64Array;
   vEastMps: Float64Array;
+  /** The ship's index in its world (= the row, but in a preview of some ships only). */
+  index: Float64Array;
+  /** The index of the ship a ghost shadows; −1: not a ghost. */
+  ghostOf: Float64Array;
+  /** Only meaningful when `ambient`: the wind at the ship (kn, from [0, 360)) and the current (kn, to [0, 360)). */
+  windKn: Float64Array;
+  windFromDeg: Float64Array;
+  currentKn: Float64Array;
+  currentToDeg: Float64Array;
+  /** True in a world with an environment (a current or wind): ship objects then carry wind and current. */
+  ambient: boolean;
   /** 1 for an own ship (role "own", the default), 0 for traffic. */
   own: Uint8Array;
   /** Ship names by index (the specs' strings, not copies). */
   names: string[];
+  /** The models' type names and the engine orders in force, by index (shared strings). */
+  modelTypes: string[];
+  engineOrders: (EngineOrder | undefined)[];
 }
 
 /** The display columns of WorldColumns (each a Float64Array), named as ShipSnapshot's fields. */
@@ -67,16 +85,33 @@ export const DISPLAY_COLUMN_NAMES = [
 /** The SI columns beside them. */
 export const SI_COLUMN_NAMES = ['latRad', 'lngRad', 'headingRad', 'vNorthMps', 'vEastMps'] as const;
 
+/** The rest of what a ShipSnapshot holds, as numbers. */
+export const EXTRA_COLUMN_NAMES = [
+  'index',
+  'ghostOf',
+  'windKn',
+  'windFromDeg',
+  'currentKn',
+  'currentToDeg',
+] as const;
+
 /** Every Float64Array column of WorldColumns. */
-export const WORLD_COLUMN_NAMES = [...DISPLAY_COLUMN_NAMES, ...SI_COLUMN_NAMES] as const;
+export const WORLD_COLUMN_NAMES = [
+  ...DISPLAY_COLUMN_NAMES,
+  ...SI_COLUMN_NAMES,
+  ...EXTRA_COLUMN_NAMES,
+] as const;
 
 export function createWorldColumns(capacity = 0): WorldColumns {
   const c = {
     count: 0,
     tS: 0,
     stepCount: 0,
+    ambient: false,
     own: new Uint8Array(capacity),
     names: [],
+    modelTypes: [],
+    engineOrders: [],
   } as unknown as WorldColumns;
   for (const name of WORLD_COLUMN_NAMES) c[name] = new Float64Array(capacity);
   return c;

@@ -1,5 +1,5 @@
 import { expect, type Page } from '@playwright/test';
-import type { WorldSnapshot } from '../../src/sim/ship';
+import type { ShipsSnapshot } from '../../src/sim/ship';
 
 /** Opens the app with a clean localStorage and waits for the map to be ready. */
 export async function openApp(page: Page): Promise<void> {
@@ -28,14 +28,14 @@ export async function fillHandyShip(page: Page): Promise<void> {
   await fill(page, 'Rudder velocity (°/s)', 2.3);
 }
 
-export async function snapshot(page: Page): Promise<WorldSnapshot> {
+export async function snapshot(page: Page): Promise<ShipsSnapshot> {
   const s = await page.evaluate(() => window.__mts.snapshot());
   if (!s) throw new Error('no snapshot: is the ship running?');
   return s;
 }
 
 /** Waits until simulated time reaches `tS`. */
-export async function waitForSimTime(page: Page, tS: number, timeout = 30_000): Promise<WorldSnapshot> {
+export async function waitForSimTime(page: Page, tS: number, timeout = 30_000): Promise<ShipsSnapshot> {
   await page.waitForFunction((t) => (window.__mts.snapshot()?.tS ?? 0) >= t, tS, { timeout });
   return snapshot(page);
 }

@@ -10,7 +10,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { openApp, snapshot } from './page-helpers';
 import { reloadAndRestore } from './support/restore';
 import { loadScenario } from './support/scenarioFile';
-import type { WorldSnapshot } from '../../src/sim/ship';
+import type { ShipsSnapshot } from '../../src/sim/ship';
 
 /** An own ship and 4 999 generated traffic ships on a lane in the open Bay of Bengal. */
 const FLEET = {
@@ -48,7 +48,7 @@ async function loadFleet(page: Page, scenario: object = FLEET): Promise<void> {
 }
 
 /** Pauses the run once simulated time reaches `tS` (no `timeout`: the test's); returns the paused snapshot. */
-async function pauseAt(page: Page, tS: number, timeout?: number): Promise<WorldSnapshot> {
+async function pauseAt(page: Page, tS: number, timeout?: number): Promise<ShipsSnapshot> {
   await page.waitForFunction((t) => (window.__mts.snapshot()?.tS ?? 0) >= t, tS, { timeout });
   await page.getByRole('button', { name: 'Pause' }).click();
   await expect(page.getByRole('button', { name: 'Resume' })).toBeVisible();
@@ -59,7 +59,7 @@ async function pauseAt(page: Page, tS: number, timeout?: number): Promise<WorldS
  * With IndexedDB failing: pauses at `tS` and waits until localStorage holds the checkpoint of the
  * paused run (the fallback); returns the paused snapshot.
  */
-async function pauseKeptInLocalStorage(page: Page, tS: number): Promise<WorldSnapshot> {
+async function pauseKeptInLocalStorage(page: Page, tS: number): Promise<ShipsSnapshot> {
   const before = await pauseAt(page, tS);
   await expect
     .poll(() =>
@@ -73,7 +73,7 @@ async function pauseKeptInLocalStorage(page: Page, tS: number): Promise<WorldSna
 }
 
 /** What the test compares: every ship's position, heading and rate of turn, as the snapshot has them. */
-const fleetState = (s: WorldSnapshot) =>
+const fleetState = (s: ShipsSnapshot) =>
   s.ships.map((x) => [x.latDeg, x.lngDeg, x.headingDeg, x.rotDegPerS, x.rudderDeg, x.speedKn]);
 
 test('a 5 000-ship run comes back from IndexedDB after a reload at a late time, exactly, in under 2 s', async ({

@@ -1,7 +1,7 @@
 /**
  * Bench-only page of issue 10.5: the offline map and its traffic canvas (the app's own
  * OfflineMapView and TrafficPainter) drawing one scenario, with the World stepped either here on
- * the main thread (`?host=main`: the page's SimLoop, a ColumnarSnapshot per frame that stepped, as
+ * the main thread (`?host=main`: the page's SimLoop, a FrameRecord per frame that stepped, as
  * the Controller does) or in a Web Worker (`?host=worker`: ./worldWorkerClient.ts, the latest
  * transferred snapshot drawn each frame). Nothing else differs: no charts, panels or encounter
  * monitor in either, so the figures show what moving the world off the main thread is worth.
@@ -11,7 +11,7 @@
 import './page.css';
 import { OfflineMapView } from '../../../src/map/offline/offlineMapView';
 import { SimLoop } from '../../../src/app/run/loop';
-import { ColumnarSnapshot } from '../../../src/sim/columnarSnapshot';
+import { FrameRecord } from '../../../src/sim/frame/frameRecord';
 import { buildWorld, loadScenario } from '../../../src/io/scenario';
 import type { World } from '../../../src/sim/world';
 import { WorldWorkerClient } from './worldWorkerClient';
@@ -59,7 +59,7 @@ function styleFor(): void {
 
 function mainHost(): BenchWorldPage {
   let world: World | null = null;
-  let drawn: ColumnarSnapshot | null = null;
+  let drawn: FrameRecord | null = null;
   const loop = new SimLoop({
     beforeSteps: () => {},
     afterStep: () => {},
@@ -67,7 +67,7 @@ function mainHost(): BenchWorldPage {
       if (!world) return;
       const fresh = steps > 0 || !drawn;
       if (fresh) {
-        drawn = new ColumnarSnapshot(world);
+        drawn = new FrameRecord(world.columns());
         map.update(drawn);
       }
       shown = { tS: drawn!.tS, stepCount: drawn!.stepCount, ageMs: 0, fresh };

@@ -19,6 +19,7 @@ type SnapshotMessage = Extract<FromWorldWorker, { type: 'snapshot' }>;
 export class WorkerSnapshot implements WorldSnapshot {
   readonly tS: number;
   readonly stepCount: number;
+  readonly count: number;
   readonly columns: WorldColumns;
   private all: ShipSnapshot[] | null = null;
 
@@ -29,6 +30,7 @@ export class WorkerSnapshot implements WorldSnapshot {
   ) {
     this.tS = message.tS;
     this.stepCount = message.stepCount;
+    this.count = message.count;
     this.columns = columnsOver(message.buffer, message.count, names);
     this.columns.count = message.count;
     this.columns.tS = message.tS;

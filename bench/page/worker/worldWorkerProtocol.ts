@@ -74,7 +74,15 @@ export function snapshotBytes(capacity: number): number {
 export function columnsOver(buffer: ArrayBuffer, capacity: number, names: string[]): WorldColumns {
   if (buffer.byteLength < snapshotBytes(capacity))
     throw new RangeError(`snapshot buffer of ${buffer.byteLength} bytes is too small for ${capacity} ships`);
-  const c = { count: 0, tS: 0, stepCount: 0, names } as unknown as WorldColumns;
+  const c = {
+    count: 0,
+    tS: 0,
+    stepCount: 0,
+    ambient: false,
+    names,
+    modelTypes: [],
+    engineOrders: [],
+  } as unknown as WorldColumns;
   WORLD_COLUMN_NAMES.forEach((name, k) => {
     c[name] = new Float64Array(buffer, k * capacity * 8, capacity);
   });

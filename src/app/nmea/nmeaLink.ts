@@ -16,7 +16,6 @@
  */
 import { NmeaScheduler } from '../../io/nmea/scheduler';
 import type { WorldSnapshot } from '../../sim/ship';
-import { shipCountOf } from '../../sim/snapshotAccess';
 
 /** Unsent bytes in the socket above which a frame's sentences are skipped (≈ 1 000 sentences). */
 export const MAX_BUFFERED_BYTES = 64 * 1024;
@@ -100,8 +99,8 @@ export class NmeaLink {
     const ws = this.socket;
     if (!ws || ws.readyState !== OPEN) return;
     // Another run (ships added or removed) starts the cycle afresh: new names go out at once.
-    if (shipCountOf(snapshot) !== this.lastShipCount) {
-      this.lastShipCount = shipCountOf(snapshot);
+    if (snapshot.count !== this.lastShipCount) {
+      this.lastShipCount = snapshot.count;
       this.scheduler = new NmeaScheduler();
     }
     const lines = this.scheduler.update(snapshot);

@@ -44,7 +44,7 @@ import {
 import type { World } from '../../sim/world';
 import type { LandIndex } from '../../sim/traffic/landIndex';
 import type { WorldSnapshot } from '../../sim/ship';
-import { ColumnarSnapshot } from '../../sim/columnarSnapshot';
+import { FrameRecord } from '../../sim/frame/frameRecord';
 import type { MutableTrack } from '../../sim/trials/index';
 import { degToRad, radToDeg } from '../../units/units';
 import type { MapView } from '../../map/mapView';
@@ -625,8 +625,9 @@ export class Controller implements SimCommands {
 
   /** Builds the frame record (once per frame) and tells the frame's subscribers. */
   private publishFrame(w: World, scenario: Scenario, catchUp: boolean): void {
-    // Columns for every ship, objects only for those asked for (own, selected, charted).
-    const snap = new ColumnarSnapshot(w);
+    // The frame record, built once per frame: the world's columns (in place: valid until it steps
+    // again), objects only for the ships asked for (own, selected, charted).
+    const snap = new FrameRecord(w.columns());
     this.snapshot = snap;
     const own = snap.ship(0)!;
     const start = scenario.ships[0].start;

@@ -27,7 +27,7 @@ import type { MapView } from '../../map/mapView';
 import { boundsOfPoints, withMinSpan } from '../../map/traffic/bounds';
 import { ShipColumns, readShipColumns } from '../../map/traffic/shipColumns';
 import type { ShipSnapshot, WorldSnapshot } from '../../sim/ship';
-import { isOwnShip, ownShipIndices, shipCountOf, shipOf } from '../../sim/snapshotAccess';
+import { frameOfShips, isOwnShip, ownShipIndices } from '../../sim/frame/frameRecord';
 import type { FieldValues } from '../form/formValues';
 import type { SelectedShipValues, TrafficPanels, TrafficSpec } from './trafficPanels';
 
@@ -124,7 +124,6 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   /** Traffic generated before the coastline came, and the queue it made (null: none pending). */
   let generatedWithoutLand: { s: Scenario; queue: readonly ScenarioShip[] } | null = null;
 
-  // The running page's snapshot is columnar: these read it without building every ship's object.
   const ownIndices = (snap: WorldSnapshot | null): number[] => ownShipIndices(snap);
 
   /**
@@ -138,7 +137,7 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     if (newMap) map.onShipClick((i) => select(i, false));
     styledMap = map;
     // A small fleet (a compare run, an encounter example) keeps every ship's trail on the map.
-    const count = shipCountOf(lastSnapshot);
+    const count = lastSnapshot?.count ?? 0;
     const ownShips = ownIndices(lastSnapshot);
     const trailed = count <= SMALL_FLEET ? [...Array(count).keys()] : ownShips;
     const style = { trailed: trailed.length ? trailed : [0], selected: selection.slice() };
@@ -274,12 +273,19 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
       ships.push(shipAtStart(0, own));
     }
     extra.forEach((s: ScenarioShip, i) => ships.push(shipAtStart(i + 1, s)));
-    preview = ships.length ? { tS: 0, stepCount: 0, ships } : null;
+    // The same frame record as a run's (sim/frame/frameRecord.ts), of the ships at their starts.
+    preview = ships.length ? frameOfShips(ships, 0, 0) : null;
     readShipColumns(preview, cols);
     encounters.newRun(settings(), true);
     previewPending = !checkPreview();
     // On the map the own ship's start is the Start marker; the queued ships are drawn at theirs.
-    previewForMap = preview && { ...preview, ships: ships.filter((x) => x.index !== 0) };
+    previewForMap =
+      preview &&
+      frameOfShips(
+        ships.filter((x) => x.index !== 0),
+        0,
+        0,
+      );
     return preview;
   }
 
@@ -289,9 +295,9 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   }
 
   function fitTo(snap: WorldSnapshot | null): void {
-    if (!snap || shipCountOf(snap) === 0) return;
+    if (!snap || snap.count === 0) return;
     // The strip takes room from the map: show it before measuring the map for the fit.
-    deps.panels.showStrip(shipCountOf(snap) > 1);
+    deps.panels.showStrip(snap.count > 1);
     readShipColumns(snap, cols);
     const b = boundsOfPoints(cols.latDeg, cols.lngDeg, cols.count);
     if (b) deps.map().fitBounds(withMinSpan(b, MIN_FIT_SPAN_M));
@@ -303,11 +309,13 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     alarms.clear();
     previewKey = '';
     if (fit)
-      fitTo({
-        tS: 0,
-        stepCount: 0,
-        ships: scenarioShips(s, encounters.land).map((x, i) => shipAtStart(i, x)),
-      });
+      fitTo(
+        frameOfShips(
+          scenarioShips(s, encounters.land).map((x, i) => shipAtStart(i, x)),
+          0,
+          0,
+        ),
+      );
     restyle();
   }
 
@@ -318,7 +326,7 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     if (!force && !frameSlot.take('table')) return;
     lastTableMs = now;
     const snap = lastSnapshot;
-    deps.panels.showStrip(shipCountOf(snap) > 1);
+    deps.panels.showStrip((snap?.count ?? 0) > 1);
     readShipColumns(snap, cols);
     const own = ownIndices(snap)[0] ?? 0;
     buildTrafficRows(cols, (r) => cols.own[r] === 1, encounters.nearest, rows);
@@ -327,7 +335,7 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     const values: SelectedShipValues[] = [];
     for (const i of shown) {
       const r = cols.rowOf(i);
-      const ship = shipOf(snap, i);
+      const ship = snap?.ship(i);
       if (r < 0 || !ship) continue;
       values.push({
         ship,

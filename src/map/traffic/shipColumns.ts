@@ -1,15 +1,10 @@
 /**
- * The ships of one snapshot as columns of typed arrays — what the traffic canvas, its hit test
- * and the Traffic table read every frame without allocating per ship.
- *
- * `readShipColumns` is the ONE place that knows the snapshot's shape: from a columnar snapshot
- * (the running page: World.columns()) it copies typed arrays and builds no ship object; from a plain
- * one (the preview before Start, tests) it reads `WorldSnapshot.ships`. The arrays grow (doubling)
- * when a snapshot has more ships than they hold, so a steady run allocates nothing.
+ * The traffic canvas's own copy of the frame record's columns it draws from (sim/frame/
+ * frameRecord.ts): the canvas redraws and hit-tests rows of its last draw after the record it
+ * came from has been refilled, so it copies (typed-array sets, no ship object). The arrays grow
+ * (doubling) when a record has more ships than they hold, so a steady run allocates nothing.
  */
 import type { WorldSnapshot } from '../../sim/ship';
-import type { WorldColumns } from '../../sim/worldColumns';
-import { cogDegOf, sogKnOf } from '../../io/nmea/overGround';
 
 export class ShipColumns {
   /** Ships filled by the last read. */
@@ -54,38 +49,20 @@ export class ShipColumns {
   }
 }
 
-/** Copies the snapshot's ships into `out` (the adapter: see the file comment). */
+/** Copies the frame record's columns for the canvas, its hit test and the table into `out` (null: none). */
 export function readShipColumns(snapshot: WorldSnapshot | null, out: ShipColumns): ShipColumns {
-  if (snapshot?.columns) return readWorldColumns(snapshot.columns, out);
-  const ships = snapshot?.ships ?? [];
-  const n = ships.length;
-  out.ensure(n);
-  out.names.length = n;
-  for (let i = 0; i < n; i++) {
-    const s = ships[i];
-    out.index[i] = s.index;
-    out.latDeg[i] = s.latDeg;
-    out.lngDeg[i] = s.lngDeg;
-    out.headingDeg[i] = s.headingDeg;
-    out.cogDeg[i] = cogDegOf(s);
-    out.sogKn[i] = sogKnOf(s);
-    out.lengthM[i] = s.lengthM;
-    out.breadthM[i] = s.breadthM;
-    out.own[i] = (s.role ?? 'own') === 'own' ? 1 : 0;
-    out.names[i] = s.name;
+  if (!snapshot) {
+    out.count = 0;
+    out.names.length = 0;
+    out.tS = 0;
+    return out;
   }
-  out.count = n;
-  out.tS = snapshot?.tS ?? 0;
-  return out;
-}
-
-/** From the world's columns (rows = world indices; SOG/COG over ground, with the current). */
-function readWorldColumns(w: WorldColumns, out: ShipColumns): ShipColumns {
+  const w = snapshot.columns;
   const n = w.count;
   out.ensure(n);
   out.names.length = n;
   for (let i = 0; i < n; i++) {
-    out.index[i] = i;
+    out.index[i] = w.index[i];
     out.names[i] = w.names[i];
   }
   out.latDeg.set(w.latDeg.subarray(0, n));

@@ -4,7 +4,8 @@
  * ones — the rest have none), the hit test of a map click, and the event markers.
  */
 import type { ShipSnapshot, WorldSnapshot } from '../../sim/ship';
-import { shipOf } from '../../sim/snapshotAccess';
+import { frameOfShips } from '../../sim/frame/frameRecord';
+import { createWorldColumns } from '../../sim/worldColumns';
 import type { MapEventMarker, MapShipStyle } from '../mapView';
 import { TrafficPainter } from './trafficPainter';
 
@@ -15,7 +16,7 @@ export class TrafficScene {
   private shipClick: ((index: number) => void) | null = null;
   private trailedOrder: number[] = [];
   private readonly trailedShips: ShipSnapshot[] = [];
-  private lastTrailedView: WorldSnapshot | null = null;
+  private readonly trailedColumns = createWorldColumns();
   /** The snapshot last drawn (to re-split it when the style changes). */
   lastSnapshot: WorldSnapshot | null = null;
 
@@ -42,11 +43,11 @@ export class TrafficScene {
     this.trailedShips.length = 0;
     // Only the trailed ships' objects: a columnar snapshot builds no others.
     for (const i of this.trailedOrder) {
-      const s = shipOf(snapshot, i);
+      const s = snapshot.ship(i);
       if (s) this.trailedShips.push(s);
     }
-    this.lastTrailedView = { tS: snapshot.tS, stepCount: snapshot.stepCount, ships: this.trailedShips };
-    return this.lastTrailedView;
+    // The same record shape, over columns of its own (reused: nothing allocated per ship).
+    return frameOfShips(this.trailedShips, snapshot.tS, snapshot.stepCount, this.trailedColumns);
   }
 
   clear(): void {

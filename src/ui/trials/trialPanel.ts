@@ -10,7 +10,6 @@
  * recorded one (heading vs time, and the track; the plots are in ktFitPlot.ts).
  */
 import { readNumber } from '../form/fieldDefs';
-import { shipOf } from '../../sim/snapshotAccess';
 import type { Controller, TrialEvent } from '../../app/run/controller';
 import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/rudder';
 import { describeTrial, type LiveTrialResult, type TrialRequest } from '../../app/trials/liveTrial';
@@ -264,7 +263,7 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
     const p = controller.trialProgress();
     const r = controller.activeTrial;
     if (!p || !r) return;
-    const snap = shipOf(controller.currentSnapshot, 0);
+    const snap = controller.currentSnapshot?.ship(0);
     const speed = r.kind === 'stopping' && snap ? `, speed ${snap.speedKn.toFixed(1)} kn` : '';
     status.textContent = `Running: ${describeTrial(r)}; t = ${p.tS.toFixed(0)} s, heading change ${Math.abs(
       p.headingChangeDeg,

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { frameOfShips } from '../../../src/sim/frame/frameRecord';
 import {
   EnvironmentArrows,
   currentLengthPx,
@@ -57,11 +58,7 @@ describe('wind and current arrows', () => {
     const drawn: Record<ArrowKind, readonly LatLngDeg[] | null> = { wind: null, current: null };
     let zoom = 12;
     const a = new EnvironmentArrows({ zoom: () => zoom, setArrow: (k, p) => (drawn[k] = p) });
-    a.update({
-      tS: 0,
-      stepCount: 0,
-      ships: [ship({ windKn: 10, windFromDeg: 0, currentKn: 1, currentToDeg: 0 })],
-    });
+    a.update(frameOfShips([ship({ windKn: 10, windFromDeg: 0, currentKn: 1, currentToDeg: 0 })]));
     const first = drawn.current!;
     zoom = 13;
     a.redraw();

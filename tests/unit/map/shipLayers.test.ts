@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { frameOfShips } from '../../../src/sim/frame/frameRecord';
 
 import type { Geodesy, LatLngDeg } from '../../../src/geo/geodesy';
 import { sphericalGeodesy as geo } from '../../../src/geo/spherical';
@@ -86,7 +87,7 @@ function ship(index: number, p: LatLngDeg, courseDeg: number, headingDeg = cours
   };
 }
 
-const world = (...ships: ShipSnapshot[]): WorldSnapshot => ({ tS: 0, stepCount: 0, ships });
+const world = (...ships: ShipSnapshot[]): WorldSnapshot => frameOfShips(ships, 0, 0);
 
 function layersWith(opts: { zoom?: number; trail?: TrailOptions; geodesy?: Geodesy } = {}) {
   const fake = fakeDrawer(opts.zoom);

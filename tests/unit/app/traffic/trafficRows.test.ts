@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { frameOfShips } from '../../../../src/sim/frame/frameRecord';
 
 import { buildTrafficRows, fillKinematics, TrafficRows } from '../../../../src/app/traffic/trafficRows';
 import { ShipColumns, readShipColumns } from '../../../../src/map/traffic/shipColumns';
@@ -44,11 +45,7 @@ function ship(
 describe('Traffic rows', () => {
   it('take roles from the snapshot and CPA/TCPA from the nearest encounter (NaN: none)', () => {
     const cols = readShipColumns(
-      {
-        tS: 0,
-        stepCount: 0,
-        ships: [ship(0, 'Own', 'own', 0, 0, 90, 10), ship(1, 'B', 'traffic', 0, 0.05, 270, 10)],
-      },
+      frameOfShips([ship(0, 'Own', 'own', 0, 0, 90, 10), ship(1, 'B', 'traffic', 0, 0.05, 270, 10)]),
       new ShipColumns(),
     );
     const nearest = { nearestCpaM: new Float64Array([926, NaN]), nearestTcpaS: new Float64Array([90, NaN]) };
@@ -73,14 +70,10 @@ describe('Traffic rows', () => {
     // 2 NM apart along the equator, 0.25 NM (463 m) offset north, 10 kn and 14 kn on reciprocal courses.
     const d = 2 * 1852;
     const cols = readShipColumns(
-      {
-        tS: 0,
-        stepCount: 0,
-        ships: [
-          ship(0, 'Own', 'own', 0, 0, 90, 10),
-          ship(1, 'B', 'traffic', 463 / M_PER_DEG, d / M_PER_DEG, 270, 14),
-        ],
-      },
+      frameOfShips([
+        ship(0, 'Own', 'own', 0, 0, 90, 10),
+        ship(1, 'B', 'traffic', 463 / M_PER_DEG, d / M_PER_DEG, 270, 14),
+      ]),
       new ShipColumns(),
     );
     const kin = fillKinematics(cols, (r) => cols.own[r] === 1, new ShipKinematics());

@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { World } from '../../../../src/sim/world';
 import { UniformCurrent } from '../../../../src/sim/current';
-import { ColumnarSnapshot } from '../../../../src/sim/columnarSnapshot';
+import { FrameRecord, frameOfShips } from '../../../../src/sim/frame/frameRecord';
 import { ShipColumns, readShipColumns } from '../../../../src/map/traffic/shipColumns';
 import { degToRad, knToMps } from '../../../../src/units/units';
 import { vlccSpec } from '../../helpers';
 
 describe('ship columns for the traffic canvas and table', () => {
-  it('read from a columnar snapshot the same values as from the ship objects; SOG/COG over ground', () => {
+  it('read from the world’s frame record the same values as from a record of its ship objects; SOG/COG over ground', () => {
     const w = new World({ environment: { current: new UniformCurrent(degToRad(90), knToMps(3)) } });
     for (let i = 0; i < 5; i++)
       w.addShip({
@@ -16,8 +16,8 @@ describe('ship columns for the traffic canvas and table', () => {
         ...(i ? { role: 'traffic' as const } : {}),
       });
     w.steps(200);
-    const fromObjects = readShipColumns(w.snapshot(), new ShipColumns());
-    const fromColumns = readShipColumns(new ColumnarSnapshot(w), new ShipColumns());
+    const fromObjects = readShipColumns(frameOfShips(w.snapshot().ships), new ShipColumns());
+    const fromColumns = readShipColumns(new FrameRecord(w.columns()), new ShipColumns());
     expect(fromColumns.count).toBe(5);
     const n = 5;
     for (const k of ['index', 'latDeg', 'lngDeg', 'headingDeg', 'cogDeg', 'sogKn', 'lengthM', 'own'] as const)

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { frameOfShips } from '../../../../src/sim/frame/frameRecord';
 
 import type { ShipSnapshot, WorldSnapshot } from '../../../../src/sim/ship';
 import {
@@ -64,7 +65,7 @@ function ship(index: number, latDeg: number, lngDeg: number, lengthM = 200): Shi
   };
 }
 
-const snap = (ships: ShipSnapshot[]): WorldSnapshot => ({ tS: 0, stepCount: 0, ships });
+const snap = (ships: ShipSnapshot[]): WorldSnapshot => frameOfShips(ships, 0, 0);
 const view = (zoom: number): MapViewport => ({
   centerLatDeg: 1.25,
   centerLngDeg: 103.9,
