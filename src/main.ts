@@ -114,9 +114,8 @@ run.on('helm', ({ helm }) => {
   const el = form.element('rudderCommandDeg');
   if (document.activeElement !== el) form.set('rudderCommandDeg', Number(helm.commandDeg.toFixed(1)));
 });
-// The input layer reads the gamepads on the loop's tick, before the frame's steps.
-const steering = createSteeringInputs(window, controller, localStorage);
-run.on('beforeFrame', ({ nowMs }) => steering.poll(nowMs));
+// The input layer reads the gamepads on the loop's tick (beforeFrame), before the frame's steps.
+const steering = createSteeringInputs(window, controller, run, localStorage);
 
 // The own ship's autopilot: heading hold, a route drawn on the map, off.
 let routeAnnotations: MapAnnotation[] = [];

@@ -1,12 +1,15 @@
 /**
  * The page's steering inputs, one object: the keyboard handler (on the window) and the gamepad
  * input (navigator.getGamepads). Input reaches the simulation only as commands (SimCommands). The
- * gamepads are polled by `poll(nowMs)`, which the page hands to the loop's beforeFrame event, so a
- * pad's command applies in the frame it was read; no panel polls.
+ * gamepads are polled on the run stream's beforeFrame (the loop's tick, before the steps), so a
+ * pad's command applies in the frame it was read; no panel polls. The keys step from the helm as
+ * last published (the stream's helm event, and read once a frame), so a key press goes straight
+ * to the command path without asking the controller first.
  *
  * What a panel shows of them (the active source, a disconnected pad) comes out through `listen`.
  */
-import type { SimCommands } from '../app/run/commands';
+import type { HelmView, SimCommands } from '../app/run/commands';
+import type { RunEvents } from '../app/run/runEvents';
 import { DEFAULT_KEY_STEP_DEG, KEY_STEP_MAX_DEG, KEY_STEP_MIN_DEG, type KeyAction } from './bindings';
 import { GamepadInput, type GamepadSource } from './gamepadInput';
 import type { KeyValueStorage } from './gamepadMapping';
@@ -28,8 +31,6 @@ export interface SteeringInputs {
   readonly active: string;
   /** The keyboard's (and the pad's buttons') rudder step, degrees; saved for the next visit. */
   stepDeg: number;
-  /** Reads the gamepads (once per animation frame, before the steps). */
-  poll(nowMs: number): void;
   /** Where the panel hears of help, disconnects and reconnects (one listener: the Controls panel). */
   listen(l: SteeringInputListener): void;
   destroy(): void;
@@ -40,16 +41,31 @@ const STEP_KEY = 'mts.controls.keyboardStepDeg.v1';
 export function createSteeringInputs(
   win: Window,
   commands: SimCommands,
+  events: Pick<RunEvents, 'on'>,
   storage: KeyValueStorage,
   gamepads: GamepadSource = win.navigator as unknown as GamepadSource,
 ): SteeringInputs {
+  let helm: HelmView = commands.helm();
+  events.on('helm', (e) => (helm = e.helm));
+  const keyCommands: SimCommands = {
+    setRudderCommandDeg: (deg, source) => commands.setRudderCommandDeg(deg, source),
+    helm: () => helm,
+    togglePause: () => commands.togglePause(),
+    timeScaleUp: () => commands.timeScaleUp(),
+    timeScaleDown: () => commands.timeScaleDown(),
+    toggleFollow: () => commands.toggleFollow(),
+    ...(commands.engineStep ? { engineStep: (dir, source) => commands.engineStep!(dir, source) } : {}),
+    ...(commands.engineThrottle
+      ? { engineThrottle: (value, source) => commands.engineThrottle!(value, source) }
+      : {}),
+  };
   const source: GamepadSource = {
     getGamepads: () => (typeof gamepads.getGamepads === 'function' ? gamepads.getGamepads() : []),
   };
   let listener: SteeringInputListener | null = null;
   let active = 'Keyboard';
   let stepDeg = readStep(storage);
-  const keyboard = new KeyboardInput(win, commands, {
+  const keyboard = new KeyboardInput(win, keyCommands, {
     stepDeg,
     onHelp: () => listener?.help(),
     onAction: (a: KeyAction) => {
@@ -67,6 +83,11 @@ export function createSteeringInputs(
   gamepad.stepDeg = stepDeg;
   keyboard.enable();
   gamepad.enable();
+  events.on('beforeFrame', ({ nowMs }) => {
+    // Once a frame: whatever changed the helm unannounced (an idle limit) is seen by the next key.
+    helm = commands.helm();
+    gamepad.poll(nowMs);
+  });
   return {
     keyboard,
     gamepad,
@@ -86,7 +107,6 @@ export function createSteeringInputs(
         // storage blocked: the step holds for this session
       }
     },
-    poll: (nowMs) => gamepad.poll(nowMs),
     listen: (l) => (listener = l),
     destroy() {
       keyboard.disable();
