@@ -33,7 +33,7 @@ import { boundsOfPoints, withMinSpan } from './map/traffic/bounds';
 import { importAisTraffic, importGpxRoute } from './app/load/fileImports';
 import { mountToolbar } from './ui/toolbar';
 import { downloadBlob, downloadText } from './ui/download';
-import { chartCsv } from './io/export/chartCsv';
+import { chartCsv } from './charts/chartCsv';
 import { mountFleetList } from './ui/form/fleetList';
 import { mountTrialPanel } from './ui/trials/trialPanel';
 import { mountTrafficView } from './app/traffic/trafficView';
@@ -550,7 +550,7 @@ declare global {
   }
 }
 window.__mts = {
-  // A plain copy (every ship's object): the page's own snapshot is columnar (sim/columnarSnapshot.ts).
+  // A plain copy (every ship's object) of the latest frame record (sim/frame/frameRecord.ts).
   snapshot: () => {
     const s = controller.currentSnapshot;
     return s && { tS: s.tS, stepCount: s.stepCount, ships: s.ships };
