@@ -48,7 +48,8 @@ export function createSteeringInputs(
   let helm: HelmView = commands.helm();
   events.on('helm', (e) => (helm = e.helm));
   const keyCommands: SimCommands = {
-    setRudderCommandDeg: (deg, source) => commands.setRudderCommandDeg(deg, source),
+    // Bound, not wrapped: a key's command goes straight into the command path.
+    setRudderCommandDeg: commands.setRudderCommandDeg.bind(commands),
     helm: () => helm,
     togglePause: () => commands.togglePause(),
     timeScaleUp: () => commands.timeScaleUp(),
