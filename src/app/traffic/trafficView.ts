@@ -113,6 +113,8 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   /** The run whose frames come now (0: none), and a run started whose first live frame is still to come. */
   let runId = 0;
   let startedRun = 0;
+  /** Simulated time of the last live frame, s. */
+  let lastFrameS = 0;
   let styledMap: MapView | null = null;
   /** The ship style last given to the map (trailed | selected), to tell it only changes. */
   let styleKey = '';
@@ -363,7 +365,11 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   function onFrame(e: FrameEvent): void {
     if (e.catchUp) return;
     lastSnapshot = e.frame;
-    if (startedRun === e.runId) {
+    // A new run; or a replay's jump back in time (the history restarts before the monitor's last
+    // check): the monitor and the Alarms list start again, as the trail and graphs do.
+    const jumpedBack = e.restarted && e.runId === runId && e.frame.tS < lastFrameS;
+    lastFrameS = e.frame.tS;
+    if (startedRun === e.runId || jumpedBack) {
       startedRun = 0;
       runId = e.runId;
       onNewRun();
