@@ -11,7 +11,8 @@ import { mountTrafficView } from './app/traffic/trafficView';
 import { chartCsv } from './charts/chartCsv';
 import { createCharts } from './charts/chartsPanel';
 import type { Scenario } from './io/scenario';
-import { isOwnShip } from './sim/snapshotAccess';
+import { isOwnShip } from './sim/frame/frameRecord';
+import { createSteeringInputs } from './input/steeringInputs';
 import { mountControls } from './ui/controls/controlsPanel';
 import { downloadBlob } from './ui/download';
 import { mountFleetList } from './ui/form/fleetList';
@@ -29,7 +30,7 @@ import { mountPageMap } from './page/pageMap';
 import type { PageParts } from './page/pageParts';
 import { openPageSession } from './page/pageSession';
 import { runKeeper } from './page/runKeeper';
-import { runViews } from './page/runViews';
+import { controllerViews, subscribeRunViews, type RunViewParts } from './page/runViews';
 import { scenarioLoader } from './page/scenarioLoad';
 import { mountPageShareLink } from './page/shareLink';
 import { mountSideColumn } from './page/sideColumn';
@@ -48,24 +49,25 @@ const form = mountInputPanel($('inputs'));
 const fleet = mountFleetList($('inputs'));
 const readouts = mountReadouts($('readouts'));
 const charts = createCharts($('charts'), { exports: { csv: chartCsv, download: downloadBlob } });
-let controls: { poll(nowMs: number): void } | null = null;
 let loadedScenario: Scenario | null = null;
 const refreshToolbar = () => toolbar.setState(controller.state, form.isValid(), form.problem());
 
-const controller = new Controller(
-  runViews({
-    map: () => map.view(),
-    charts,
-    readouts,
-    form,
-    fleet,
-    toolbar: () => toolbar,
-    poll: (now) => controls?.poll(now),
-    routeAnnotations: () => side.autopilot.routeAnnotations(),
-    mapBox: $('map'),
-    notify,
-  }),
-);
+const views: RunViewParts = {
+  map: () => map.view(),
+  charts,
+  readouts,
+  form,
+  fleet,
+  toolbar: () => toolbar,
+  routeAnnotations: () => side.autopilot.routeAnnotations(),
+  rudderMaxDeg: () => controller.helm().maxDeg,
+  mapBox: $('map'),
+  notify,
+};
+const controller = new Controller(controllerViews(views));
+// The views subscribe to the run's event stream; the input layer reads the gamepads on its tick.
+subscribeRunViews(controller.events, views);
+const steering = createSteeringInputs(window, controller, controller.events, localStorage);
 const parts: PageParts = {
   controller,
   form,
@@ -136,7 +138,7 @@ form.onRudderCommand((deg) => controller.setRudderCommandDeg(deg, 'form'));
 // NMEA 0183 / AIS out to the bridge: off unless Settings or ?nmea= gives an address.
 const nmea = mountNmeaPageLink({
   light: mountNmeaStatus($('settings').parentElement ?? document.body),
-  snapshot: () => controller.currentSnapshot,
+  events: controller.events,
   notify,
   clearProblem: () => notices.clearErrorStartingWith('NMEA bridge'),
   savedUrl: loadNmeaUrl(),
@@ -159,7 +161,8 @@ void session
   // A run saved before its file's late coastline check came back unchecked: checked now.
   .then(() => lateLand.checkRestored());
 
-controls = mountControls($('controls'), controller, localStorage);
+const controls = mountControls($('controls'), controller, steering, localStorage);
+controller.events.on('afterFrame', () => controls.show());
 const trials = mountTrialPanel($('trials'), { controller, form, notify });
 session.startSaving();
 

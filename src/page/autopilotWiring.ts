@@ -30,7 +30,11 @@ export function mountPageAutopilot(
       map().setAnnotations(annotations);
     },
   });
-  window.setInterval(() => panel.update(controller.state !== 'idle', controller.autopilotStatus()), 250);
+  // The panel follows the run: each frame, and when the state or the helm changes.
+  const show = () => panel.update(controller.state !== 'idle', controller.autopilotStatus());
+  controller.events.on('frame', show);
+  controller.events.on('state', show);
+  controller.events.on('helm', show);
   return {
     panel,
     routeAnnotations: () => annotations,

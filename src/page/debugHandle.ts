@@ -11,12 +11,12 @@ import type { Replay } from '../app/replay/replay';
 import type { TrafficView } from '../app/traffic/trafficView';
 import type { ChartsPanel } from '../charts/chartsPanel';
 import type { InspectableMapView } from '../map/mapView';
-import type { WorldSnapshot } from '../sim/ship';
+import type { ShipsSnapshot } from '../sim/ship';
 import type { TrialPanel } from '../ui/trials/trialPanel';
 
 export interface DebugHandle {
   /** A plain copy of the latest snapshot (every ship's object), or null before a run. */
-  snapshot(): WorldSnapshot | null;
+  snapshot(): ShipsSnapshot | null;
   /** The map shown, with what it drew read back. */
   map(): InspectableMapView;
   state(): RunState;
@@ -60,7 +60,7 @@ export interface DebugPieces {
 export function installDebugHandle(p: DebugPieces): void {
   const { controller, charts, trials, traffic } = p;
   window.__mts = {
-    // A plain copy (every ship's object): the page's own snapshot is columnar (sim/columnarSnapshot.ts).
+    // A plain copy (every ship's object) of the latest frame record (sim/frame/frameRecord.ts).
     snapshot: () => {
       const s = controller.currentSnapshot;
       return s && { tS: s.tS, stepCount: s.stepCount, ships: s.ships };

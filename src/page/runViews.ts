@@ -1,8 +1,11 @@
 /**
- * What the controller tells the page's panels: the run's state (toolbar, form read-only, the
- * list of other ships), the helm as the ship took it (the form's rudder field), follow and time scale.
+ * The page's views of the run: what the controller still asks of the page (the map, messages, the
+ * queue list, follow, time scale, the map's size), and the panels' subscriptions to the run's event
+ * stream (app/run/runEvents.ts) — the map, the graphs, the readouts, the toolbar and the form. None
+ * of them reads the World.
  */
 import type { ControllerViews, RunState } from '../app/run/controller';
+import type { RunEvents } from '../app/run/runEvents';
 import type { ChartsPanel } from '../charts/chartsPanel';
 import type { MapAnnotation, MapView } from '../map/mapView';
 import type { FleetList } from '../ui/form/fleetList';
@@ -18,37 +21,20 @@ export interface RunViewParts {
   readonly form: InputPanel;
   readonly fleet: FleetList;
   toolbar(): Toolbar;
-  /** The gamepads, polled each frame once the Controls panel is mounted. */
-  poll(nowMs: number): void;
   /** The drawn route's labels: a start or reset clears the map's annotations, they stay on show. */
   routeAnnotations(): readonly MapAnnotation[];
+  /** The rudder limit of the form's ship (what the readouts show with no run). */
+  rudderMaxDeg(): number;
   readonly mapBox: HTMLElement;
   readonly notify: Notify;
 }
 
-export function runViews(p: RunViewParts): ControllerViews {
-  const { form, fleet } = p;
+/** What the controller asks of the page. */
+export function controllerViews(p: RunViewParts): ControllerViews {
   return {
     map: p.map,
-    charts: p.charts,
-    readouts: p.readouts,
-    poll: p.poll,
     notify: p.notify,
-    stateChanged: (s: RunState) => {
-      p.toolbar().setState(s, form.isValid(), form.problem());
-      const route = p.routeAnnotations();
-      if (route.length > 0) p.map().setAnnotations(route);
-      form.setRunning(s !== 'idle');
-      fleet.setEnabled(s === 'idle');
-    },
-    helmChanged: (helm) => {
-      // The field shows the command as the ship took it (not while the user is typing in it).
-      form.setRudderLimit(Number(helm.maxDeg.toFixed(6)));
-      form.setRudderHeld(helm.heldBy !== null);
-      const el = form.element('rudderCommandDeg');
-      if (document.activeElement !== el) form.set('rudderCommandDeg', Number(helm.commandDeg.toFixed(1)));
-    },
-    queueChanged: (ships) => fleet.render(ships),
+    queueChanged: (ships) => p.fleet.render(ships),
     follow: (on) => p.toolbar().setFollow(on),
     timeScaleChanged: (s) => p.toolbar().setTimeScale(s),
     mapSize: () => {
@@ -56,4 +42,40 @@ export function runViews(p: RunViewParts): ControllerViews {
       return { widthPx: box.width, heightPx: box.height };
     },
   };
+}
+
+/** The map, the graphs, the readouts, the toolbar and the form follow the run. */
+export function subscribeRunViews(run: RunEvents, p: RunViewParts): void {
+  const { charts, readouts, form, fleet } = p;
+  run.on('frame', (e) => {
+    // A run's first frame or a replay's jump: the trail and the graphs start again from here.
+    if (e.restarted) {
+      p.map().clear();
+      charts.reset();
+    }
+    p.map().update(e.frame);
+    charts.record(e.frame);
+    if (!e.catchUp) readouts.update(e.frame.ship(0) ?? null, e.own.fromStartM, e.own.rudderMaxDeg);
+  });
+  run.on('runEnded', () => {
+    p.map().clear();
+    charts.reset();
+    readouts.update(null, 0, p.rudderMaxDeg());
+  });
+  run.on('afterFrame', () => charts.render());
+  run.on('state', ({ state: s }: { state: RunState }) => {
+    p.toolbar().setState(s, form.isValid(), form.problem());
+    // A start or reset clears the map's annotations: the drawn route stays on show.
+    const route = p.routeAnnotations();
+    if (route.length > 0) p.map().setAnnotations(route);
+    form.setRunning(s !== 'idle');
+    fleet.setEnabled(s === 'idle');
+  });
+  run.on('helm', ({ helm }) => {
+    // The field shows the command as the ship took it (not while the user is typing in it).
+    form.setRudderLimit(Number(helm.maxDeg.toFixed(6)));
+    form.setRudderHeld(helm.heldBy !== null);
+    const el = form.element('rudderCommandDeg');
+    if (document.activeElement !== el) form.set('rudderCommandDeg', Number(helm.commandDeg.toFixed(1)));
+  });
 }

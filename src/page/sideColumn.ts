@@ -49,7 +49,8 @@ export function mountSideColumn(
     notify,
   });
   const replayPanel = mountReplayTimeline(after(autopilotBox), replay.handlers);
-  window.setInterval(() => replayPanel.update(replay.tick()), 100);
+  // On the loop's tick, not a timer: the timeline follows the run, and a replay stops at its end.
+  controller.events.on('afterFrame', () => replayPanel.update(replay.tick()));
   mountPageImports(after(autopilotBox), { ...parts, autopilot: autopilot.panel });
   return { environment, autopilot, replay };
 }

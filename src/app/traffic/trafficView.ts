@@ -3,15 +3,19 @@
  * "Generate traffic", the map's traffic styling (trails for own and selected ships only), ship
  * selection from the map or the table, and fitting the map to a loaded scenario.
  *
- * Data flow stays one way: once per animation frame this reads the controller's latest snapshot
- * (or, before Start, a preview of the queued ships at their starts, which it also draws on the
- * map); the table and panels are written at TABLE_HZ, not every frame. Selection and the alarm
- * setting are page state here; the only commands it gives are Pause (on an alarm, when asked) and
- * the queue edits (remove a queued ship, generated traffic).
+ * Data flow stays one way: it subscribes to the run's event stream (app/run/runEvents.ts) — each
+ * frame record, runStarted (a new encounter monitor), runEnded, the alarms — and, before Start,
+ * keeps a preview of the queued ships at their starts on the loop's afterFrame (drawn on the map
+ * too); the table and panels are written at TABLE_HZ, not every frame. It reads no World. The
+ * encounter monitor's answers go out on the run's stream (Controller.publishAlarms), where the
+ * Alarms list and the map's markers listen. Selection and the alarm setting are page state here;
+ * the only commands it gives are Pause (on an alarm, when asked) and the queue edits (remove a
+ * queued ship, generated traffic).
  */
 import type { Controller } from '../run/controller';
+import type { FrameEvent } from '../run/runEvents';
 import { toAlarmEvents, type AlarmEvent } from './alarms';
-import { buildTrafficRows, fillKinematics, TrafficRows } from './trafficRows';
+import { buildTrafficRows, fillKinematics, kinematicsFromFrame, TrafficRows } from './trafficRows';
 import { shipFromForm } from '../form/formScenario';
 import { validateScenario, ScenarioError, type Scenario, type ScenarioShip } from '../../io/scenario';
 import { scenarioShips } from '../../io/trafficScenario';
@@ -23,7 +27,7 @@ import type { MapView } from '../../map/mapView';
 import { boundsOfPoints, withMinSpan } from '../../map/traffic/bounds';
 import { ShipColumns, readShipColumns } from '../../map/traffic/shipColumns';
 import type { ShipSnapshot, WorldSnapshot } from '../../sim/ship';
-import { isOwnShip, ownShipIndices, shipCountOf, shipOf } from '../../sim/snapshotAccess';
+import { frameOfShips, isOwnShip, ownShipIndices } from '../../sim/frame/frameRecord';
 import type { FieldValues } from '../form/formValues';
 import type { SelectedShipValues, TrafficPanels, TrafficSpec } from './trafficPanels';
 
@@ -99,7 +103,11 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   let shownEvent: number | null = null;
   let lastSnapshot: WorldSnapshot | null = null;
   let lastTableMs = -Infinity;
-  let lastStep = -1;
+  /** The run whose frames come now (0: none), and a run started whose first live frame is still to come. */
+  let runId = 0;
+  let startedRun = 0;
+  /** Simulated time of the last live frame, s. */
+  let lastFrameS = 0;
   let styledMap: MapView | null = null;
   /** The ship style last given to the map (trailed | selected), to tell it only changes. */
   let styleKey = '';
@@ -111,7 +119,6 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   /** Traffic generated before the coastline came, and the queue it made (null: none pending). */
   let generatedWithoutLand: { s: Scenario; queue: readonly ScenarioShip[] } | null = null;
 
-  // The running page's snapshot is columnar: these read it without building every ship's object.
   const ownIndices = (snap: WorldSnapshot | null): number[] => ownShipIndices(snap);
 
   /**
@@ -125,7 +132,7 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     if (newMap) map.onShipClick((i) => select(i, false));
     styledMap = map;
     // A small fleet (a compare run, an encounter example) keeps every ship's trail on the map.
-    const count = shipCountOf(lastSnapshot);
+    const count = lastSnapshot?.count ?? 0;
     const ownShips = ownIndices(lastSnapshot);
     const trailed = count <= SMALL_FLEET ? [...Array(count).keys()] : ownShips;
     const style = { trailed: trailed.length ? trailed : [0], selected: selection.slice() };
@@ -261,12 +268,19 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
       ships.push(shipAtStart(0, own));
     }
     extra.forEach((s: ScenarioShip, i) => ships.push(shipAtStart(i + 1, s)));
-    preview = ships.length ? { tS: 0, stepCount: 0, ships } : null;
+    // The same frame record as a run's (sim/frame/frameRecord.ts), of the ships at their starts.
+    preview = ships.length ? frameOfShips(ships, 0, 0) : null;
     readShipColumns(preview, cols);
     encounters.newRun(settings(), true);
     previewPending = !checkPreview();
     // On the map the own ship's start is the Start marker; the queued ships are drawn at theirs.
-    previewForMap = preview && { ...preview, ships: ships.filter((x) => x.index !== 0) };
+    previewForMap =
+      preview &&
+      frameOfShips(
+        ships.filter((x) => x.index !== 0),
+        0,
+        0,
+      );
     return preview;
   }
 
@@ -276,9 +290,9 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
   }
 
   function fitTo(snap: WorldSnapshot | null): void {
-    if (!snap || shipCountOf(snap) === 0) return;
+    if (!snap || snap.count === 0) return;
     // The strip takes room from the map: show it before measuring the map for the fit.
-    deps.panels.showStrip(shipCountOf(snap) > 1);
+    deps.panels.showStrip(snap.count > 1);
     readShipColumns(snap, cols);
     const b = boundsOfPoints(cols.latDeg, cols.lngDeg, cols.count);
     if (b) deps.map().fitBounds(withMinSpan(b, MIN_FIT_SPAN_M));
@@ -290,11 +304,13 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     alarms.clear();
     previewKey = '';
     if (fit)
-      fitTo({
-        tS: 0,
-        stepCount: 0,
-        ships: scenarioShips(s, encounters.land).map((x, i) => shipAtStart(i, x)),
-      });
+      fitTo(
+        frameOfShips(
+          scenarioShips(s, encounters.land).map((x, i) => shipAtStart(i, x)),
+          0,
+          0,
+        ),
+      );
     restyle();
   }
 
@@ -305,7 +321,7 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     if (!force && !frameSlot.take('table')) return;
     lastTableMs = now;
     const snap = lastSnapshot;
-    deps.panels.showStrip(shipCountOf(snap) > 1);
+    deps.panels.showStrip((snap?.count ?? 0) > 1);
     readShipColumns(snap, cols);
     const own = ownIndices(snap)[0] ?? 0;
     buildTrafficRows(cols, (r) => cols.own[r] === 1, encounters.nearest, rows);
@@ -314,7 +330,7 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     const values: SelectedShipValues[] = [];
     for (const i of shown) {
       const r = cols.rowOf(i);
-      const ship = shipOf(snap, i);
+      const ship = snap?.ship(i);
       if (r < 0 || !ship) continue;
       values.push({
         ship,
@@ -338,21 +354,46 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     restyle();
   }
 
-  function frame(): void {
-    try {
-      tick();
-    } catch (e) {
-      console.error(e);
+  /** A live frame of the run: the picture, and the encounter monitor's cadence. */
+  function onFrame(e: FrameEvent): void {
+    if (e.catchUp) return;
+    lastSnapshot = e.frame;
+    // A new run; or a replay's jump back in time (the history restarts before the monitor's last
+    // check): the monitor and the Alarms list start again, as the trail and graphs do.
+    const jumpedBack = e.restarted && e.runId === runId && e.frame.tS < lastFrameS;
+    lastFrameS = e.frame.tS;
+    if (startedRun === e.runId || jumpedBack) {
+      startedRun = 0;
+      runId = e.runId;
+      onNewRun();
     }
-    requestAnimationFrame(frame);
+    const columns = e.frame.columns;
+    if (!columns) return;
+    // The monitor's cadence (every checkEveryS of simulated time, at most once a frame), not the
+    // table's. While the worker is still busy with the last check this one is skipped (counted),
+    // and the next frame tries again: checks never queue up.
+    const everyS = settings().checkEveryS ?? DEFAULT_ENCOUNTERS.checkEveryS;
+    if (columns.tS - lastCheckS >= everyS - 1e-9) {
+      if (encounters.check((k) => kinematicsFromFrame(columns, k), columns.tS)) lastCheckS = columns.tS;
+    }
   }
 
-  function tick(): void {
-    const running = controller.currentSnapshot;
+  controller.events.on('runStarted', (e) => (startedRun = e.runId));
+  controller.events.on('frame', onFrame);
+  controller.events.on('runEnded', () => {
+    runId = 0;
+    startedRun = 0;
+    lastSnapshot = null;
+  });
+  controller.events.on('alarms', (e) => {
+    if (e.runId === runId) onEvents(e.events, e.notListed);
+  });
+  controller.events.on('afterFrame', afterFrame);
+
+  /** After every loop turn: the preview before Start, a new map's styling, the table at its rate. */
+  function afterFrame(): void {
     const mapChanged = styledMap !== deps.map();
-    let snap: WorldSnapshot | null;
-    if (running) snap = running;
-    else if (controller.state === 'idle') {
+    if (controller.state === 'idle') {
       // The queue's list is a new array after every change (a loaded file, Add ship, Remove).
       if (controller.queue.list !== lastQueue) {
         const loaded = lastQueue !== null && controller.queue.list.length > 0;
@@ -370,46 +411,30 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
         deps.map().clear();
         deps.map().update(previewForMap ?? p);
       }
-      snap = p;
+      lastSnapshot = p;
       if (pendingFit && p) {
         pendingFit = false;
         selection = [];
         fitTo(p);
       }
-    } else snap = null;
-    const newRun =
-      running &&
-      (!lastSnapshot || running.stepCount < lastStep || lastSnapshot.tS > running.tS || lastStep < 0);
-    if (running === null && lastStep >= 0) lastStep = -1;
-    lastSnapshot = snap;
-    if (newRun) onNewRun();
-    if (mapChanged) restyle();
-    const world = controller.currentWorld;
-    if (running && world && running.stepCount !== lastStep) {
-      lastStep = running.stepCount;
-      // The monitor's cadence (every checkEveryS of simulated time, at most once a frame), not the
-      // table's. While the worker is still busy with the last check this one is skipped (counted),
-      // and the next frame tries again: checks never queue up.
-      const everyS = settings().checkEveryS ?? DEFAULT_ENCOUNTERS.checkEveryS;
-      if (world.tS - lastCheckS >= everyS - 1e-9) {
-        if (encounters.check((k) => k.readWorld(world), world.tS)) lastCheckS = world.tS;
-      }
     }
+    if (mapChanged) restyle();
     refreshPanels();
   }
 
-  /** A check's new events, back from the worker (its run: stale answers are dropped there). */
+  /**
+   * A check's new events, back from the worker (its run: stale answers are dropped there), named
+   * from the latest frame record and told on the run's stream.
+   */
   function onMonitorEvents(fresh: TrafficEvent[], notListed: number): void {
-    const world = controller.currentWorld;
-    if (!world) return;
-    onEvents(
-      toAlarmEvents(fresh, (i) => world.spec(i).name, nextEventId),
-      notListed,
-    );
+    const names = runId !== 0 ? lastSnapshot?.columns?.names : undefined;
+    if (!names) return;
+    const named = toAlarmEvents(fresh, (i) => names[i] ?? '', nextEventId);
+    nextEventId += named.length;
+    controller.publishAlarms(named, notListed);
   }
 
-  function onEvents(fresh: AlarmEvent[], notListed = 0): void {
-    nextEventId += fresh.length;
+  function onEvents(fresh: readonly AlarmEvent[], notListed = 0): void {
     for (const e of fresh) events.push(e);
     if (events.length > MAX_KEPT_EVENTS) events.splice(0, events.length - MAX_KEPT_EVENTS);
     alarms.add(fresh, notListed);
@@ -422,8 +447,6 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
       );
     }
   }
-
-  requestAnimationFrame(frame);
 
   return {
     scenarioLoaded,

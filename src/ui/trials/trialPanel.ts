@@ -10,7 +10,6 @@
  * recorded one (heading vs time, and the track; the plots are in ktFitPlot.ts).
  */
 import { readNumber } from '../form/fieldDefs';
-import { shipOf } from '../../sim/snapshotAccess';
 import type { Controller, TrialEvent } from '../../app/run/controller';
 import { DEFAULT_MAX_RUDDER_DEG } from '../../sim/models/rudder';
 import { describeTrial, type LiveTrialResult, type TrialRequest } from '../../app/trials/liveTrial';
@@ -82,6 +81,9 @@ function parseAngle(text: string, max: number, what: string): number | string {
   if (v > max) return `${what}: must be at most ${max}°.`;
   return v;
 }
+
+/** How often the running trial's progress line is rewritten, ms. */
+const PROGRESS_MS = 500;
 
 export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): TrialPanel {
   const { controller, form, notify } = deps;
@@ -220,7 +222,16 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
 
   let last: LiveTrialResult | null = null;
   let lastFit: KtFitOutcome | null = null;
-  let progressTimer = 0;
+  /** While a trial runs: the loop turn (ms) its progress was last shown at (NaN: from the next turn). */
+  let progressAtMs: number | null = null;
+  // On the loop's tick, every PROGRESS_MS: no timer of its own.
+  controller.events.on('afterFrame', ({ nowMs }) => {
+    if (progressAtMs === null) return;
+    if (Number.isNaN(progressAtMs)) progressAtMs = nowMs;
+    if (nowMs - progressAtMs < PROGRESS_MS) return;
+    progressAtMs = nowMs;
+    showProgress();
+  });
 
   run.addEventListener('click', () => {
     const r = request();
@@ -252,7 +263,7 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
     const p = controller.trialProgress();
     const r = controller.activeTrial;
     if (!p || !r) return;
-    const snap = shipOf(controller.currentSnapshot, 0);
+    const snap = controller.currentSnapshot?.ship(0);
     const speed = r.kind === 'stopping' && snap ? `, speed ${snap.speedKn.toFixed(1)} kn` : '';
     status.textContent = `Running: ${describeTrial(r)}; t = ${p.tS.toFixed(0)} s, heading change ${Math.abs(
       p.headingChangeDeg,
@@ -260,13 +271,13 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
   }
 
   controller.onTrialEvent((e: TrialEvent) => {
-    window.clearInterval(progressTimer);
+    progressAtMs = null;
     if (e.type === 'started') {
       stop.disabled = false;
       resultsBox.hidden = true;
       last = null;
       status.textContent = `Running: ${describeTrial(e.request)}. The helmsman has the helm.`;
-      progressTimer = window.setInterval(showProgress, 500);
+      progressAtMs = NaN;
     } else if (e.type === 'cancelled') {
       stop.disabled = true;
       status.textContent = `Trial ${e.reason}: ${describeTrial(e.request)}. No results.`;
