@@ -8,7 +8,6 @@
  */
 import type { Geodesy } from '../../geo/geodesy';
 import type { Scenario } from '../../io/scenario';
-import type { World } from '../../sim/world/world';
 import type { Controller } from '../run/controller';
 import { ReplayIndex } from './replayIndex';
 
@@ -67,16 +66,19 @@ export interface Replay {
 export function createReplay(deps: ReplayDeps): Replay {
   const c = deps.controller;
   let index: ReplayIndex | null = null;
-  let world: World | null = null;
+  /** The run the replay is (0: none): a Reset, a Start or a trial starts another and ends the replay. */
+  let runId = 0;
+  /** Where the replay's run is now (the latest frame record's step). */
+  const stepNow = () => c.currentSnapshot?.stepCount ?? 0;
   let lastJumpMs = 0;
   let lastJumpSteps = 0;
   let indexMs = 0;
   let timer = 0;
 
   const close = () => {
-    if (index && c.currentWorld === world) c.setReplayHold(false);
+    if (index && c.runId === runId) c.setReplayHold(false);
     index = null;
-    world = null;
+    runId = 0;
     window.clearTimeout(timer);
   };
 
@@ -95,7 +97,7 @@ export function createReplay(deps: ReplayDeps): Replay {
 
   const seek = (tS: number) => {
     const ix = index;
-    if (!ix || c.currentWorld !== world) return;
+    if (!ix || c.runId !== runId) return;
     const t0 = performance.now();
     c.rewind((w) => (lastJumpSteps = ix.seek(w, tS / ix.scenario.dtS)));
     lastJumpMs = performance.now() - t0;
@@ -112,7 +114,7 @@ export function createReplay(deps: ReplayDeps): Replay {
       try {
         deps.beforeOpen();
         c.startScenario(src.scenario, 0, true);
-        world = c.currentWorld;
+        runId = c.runId;
         index = new ReplayIndex(src.scenario, src.endS, { geodesy: deps.geodesy() });
       } catch (e) {
         close();
@@ -126,9 +128,9 @@ export function createReplay(deps: ReplayDeps): Replay {
     },
     playPause: () => {
       const ix = index;
-      if (!ix || !world) return;
+      if (!ix || runId === 0) return;
       // Play at the end starts again from the beginning.
-      if (c.state !== 'running' && world.stepCount >= ix.endStep) seek(0);
+      if (c.state !== 'running' && stepNow() >= ix.endStep) seek(0);
       c.togglePause();
     },
     speed: (scale) => c.setTimeScale(scale),
@@ -139,14 +141,14 @@ export function createReplay(deps: ReplayDeps): Replay {
   const tick = (): ReplayView => {
     const ix = index;
     // A Reset, a Start or a trial replaced the replay's run: the replay is over.
-    if (ix && c.currentWorld !== world) close();
-    if (index && world && world.stepCount >= index.endStep && c.state === 'running') {
+    if (ix && c.runId !== runId) close();
+    if (index && stepNow() >= index.endStep && c.state === 'running') {
       c.togglePause();
-      if (world.stepCount > index.endStep) seek(index.endStep * index.scenario.dtS);
+      if (stepNow() > index.endStep) seek(index.endStep * index.scenario.dtS);
     }
     return {
       open: index !== null,
-      tS: world ? world.tS : 0,
+      tS: index ? (c.currentSnapshot?.tS ?? 0) : 0,
       endS: index ? index.endStep * index.scenario.dtS : 0,
       playing: c.state === 'running',
       scale: c.timeScale,

@@ -1,5 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { lastCommandS, replaySource } from '../../../../src/app/replay/replay';
+import { createReplay, lastCommandS, replaySource } from '../../../../src/app/replay/replay';
+import { Controller } from '../../../../src/app/run/controller';
+import { nullMapView } from '../../../../src/map/nullMapView';
+import { manualAnimationFrames } from '../../helpers';
 import { validateScenario, type Scenario } from '../../../../src/io/scenario';
 import { vlccFileShip } from '../../../scenarioFiles';
 
@@ -37,5 +40,57 @@ describe('replaySource: a loaded file without a duration', () => {
     }));
     const huge = { ...one, ships } as unknown as Scenario;
     expect(replaySource(idle, huge)?.endS).toBe(4600);
+  });
+});
+
+describe('createReplay: the replay is one run', () => {
+  // The page's controller in Node (stand-in views), frames by hand, a stand-in for window's timers.
+  const { frame } = manualAnimationFrames();
+  (globalThis as { window?: unknown }).window ??= globalThis;
+
+  function openReplay() {
+    const c = new Controller({
+      map: () => nullMapView,
+      notify() {},
+      queueChanged() {},
+      follow() {},
+      timeScaleChanged() {},
+      mapSize: () => ({ widthPx: 600, heightPx: 500 }),
+    });
+    c.setTimeScale(50);
+    const scenario = file([ship([0])]);
+    const replay = createReplay({
+      controller: c,
+      source: () => ({ scenario, endS: 60 }),
+      beforeOpen() {},
+      geodesy: () => undefined,
+      notify() {},
+    });
+    replay.handlers.open();
+    return { c, replay };
+  }
+
+  it('follows its run: playing shows the run’s time, and it pauses at its end', () => {
+    const { c, replay } = openReplay();
+    expect(replay.tick()).toMatchObject({ open: true, tS: 0, endS: 60, playing: false });
+    replay.handlers.playPause();
+    for (let ms = 0; ms <= 2000 && c.state === 'running'; ms += 100) {
+      frame(ms);
+      replay.tick();
+    }
+    const v = replay.tick();
+    expect(v.open).toBe(true);
+    expect(v.playing).toBe(false);
+    expect(v.tS).toBeCloseTo(60, 9);
+    replay.handlers.close();
+  });
+
+  it('ends when another run replaces its run (a Start: a new run id), not by comparing worlds', () => {
+    const { c, replay } = openReplay();
+    const replayRun = c.runId;
+    expect(replayRun).toBeGreaterThan(0);
+    c.startScenario(file([ship([0])]), 0, true);
+    expect(c.runId).not.toBe(replayRun);
+    expect(replay.tick().open).toBe(false);
   });
 });
