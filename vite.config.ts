@@ -18,5 +18,8 @@ export default defineConfig({
     environment: 'node',
     // Property tests and CLI spawns are slow on a loaded 2-core machine; a hang still fails.
     testTimeout: 30_000,
+    // Two files at once on two cores: the CLI tests mostly wait on the processes they start
+    // (the whole suite 216 s with the default one worker, 128 s with two, back to back on a quiet machine).
+    maxWorkers: 2,
   },
 });

@@ -100,14 +100,16 @@ describe('SeriesStore', () => {
         (values) => {
           const store = new SeriesStore({ columns: 1, windowCapacity: 8, historyCapacity: 6 });
           fill(store, values.length, (i) => [values[i]]);
+          // The extremes as numbers: a bucket of 0 and −0 keeps whichever sample came first, while
+          // Math.min prefers −0 (`+ 0` makes −0 into 0, and changes nothing else).
           for (let b = 0; b < store.historyLength; b++) {
             const slice = values.slice(store.bucketStartT(b), store.bucketEndT(b) + 1);
-            expect(store.bucketMin(0, b)).toBe(Math.min(...slice));
-            expect(store.bucketMax(0, b)).toBe(Math.max(...slice));
+            expect(store.bucketMin(0, b) + 0).toBe(Math.min(...slice) + 0);
+            expect(store.bucketMax(0, b) + 0).toBe(Math.max(...slice) + 0);
           }
           const p = polyline(store, 0);
-          expect(Math.min(...p.v)).toBe(Math.min(...values));
-          expect(Math.max(...p.v)).toBe(Math.max(...values));
+          expect(Math.min(...p.v) + 0).toBe(Math.min(...values) + 0);
+          expect(Math.max(...p.v) + 0).toBe(Math.max(...values) + 0);
           // Every polyline point is a real sample at its real time.
           for (let i = 0; i < p.t.length; i++) expect(p.v[i]).toBe(values[p.t[i]]);
         },
