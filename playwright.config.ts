@@ -13,11 +13,12 @@ const executablePath = process.env.CHROMIUM_PATH ?? (existsSync(debianChromium) 
 export default defineConfig({
   testDir: 'tests/e2e',
   outputDir: 'test-results/e2e-artifacts',
-  // Two workers on a 2-core machine (Playwright's default would be one), every test on its own:
-  // each has its own browser context (its own localStorage and IndexedDB) and the shared
-  // resources (the bridge's ports, scenario files) are per test. A spec whose tests must not run
-  // beside each other says so with test.describe.configure. MTS_E2E_WORKERS overrides the count.
-  workers: Number(process.env.MTS_E2E_WORKERS ?? 2),
+  // Every test stands on its own (its own browser context, its own localStorage and IndexedDB; the
+  // bridge's ports and scenario files are per test), so MTS_E2E_WORKERS=2 runs the suite on two
+  // workers (9.2–9.7 min here against about 14 on one). One worker by default: beside a second
+  // worker the timed tests (the 5 000-ship restore in under 2 s) missed their bound once in two
+  // clean runs; they are to run on their own before two workers become the default.
+  workers: Number(process.env.MTS_E2E_WORKERS ?? 1),
   fullyParallel: true,
   retries: 0,
   timeout: 60_000,
