@@ -1,6 +1,6 @@
 /**
- * The packed checkpoint's JSON text form (for a text-only store: the page's localStorage
- * fallback), exact: each typed array as base64 of its bytes (Float64Array, Int32Array, Uint8Array),
+ * The packed checkpoint's JSON text form (for a store that keeps only text: the page's fallback
+ * when IndexedDB cannot be used), exact: each typed array as base64 of its bytes (Float64Array, Int32Array, Uint8Array),
  * and the numbers JSON cannot hold (NaN, ±Infinity, −0) tagged, so decoded data has the same bits.
  */
 import { CheckpointError } from './checkpointError';
