@@ -24,6 +24,7 @@ import { mountToolbar } from './ui/toolbar';
 import { mountTrafficPanels } from './ui/traffic/trafficPanels';
 import { mountTrialPanel } from './ui/trials/trialPanel';
 import { mountUndoBar } from './ui/undoBar';
+import { boxAfter } from './page/boxAfter';
 import { installDebugHandle } from './page/debugHandle';
 import { mountNotices } from './page/notices';
 import { mountPageMap } from './page/pageMap';
@@ -37,11 +38,6 @@ import { mountSideColumn } from './page/sideColumn';
 import { toolbarActions } from './page/toolbarActions';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
-const boxAfter = (anchor: HTMLElement) => {
-  const box = document.createElement('div');
-  anchor.after(box);
-  return box;
-};
 
 const notices = mountNotices($('notice'), $('error-banner'));
 const { notify } = notices;

@@ -8,6 +8,7 @@ import type { Scenario } from '../io/scenario';
 import { mountEnvironmentPage, type EnvironmentPage } from '../ui/environmentPage';
 import { mountReplayTimeline } from '../ui/replayTimeline';
 import { mountPageAutopilot, type PageAutopilot } from './autopilotWiring';
+import { boxAfter } from './boxAfter';
 import { mountPageImports } from './imports';
 import type { PageParts } from './pageParts';
 
@@ -24,14 +25,9 @@ export function mountSideColumn(
   storage: Storage,
 ): SideColumn {
   const { controller, notify } = parts;
-  const after = (anchor: HTMLElement) => {
-    const box = document.createElement('div');
-    anchor.after(box);
-    return box;
-  };
   // Each box goes right after its anchor, so the last made comes first.
-  const autopilotBox = after(readouts);
-  const environment = mountEnvironmentPage(after(readouts), controller);
+  const autopilotBox = boxAfter(readouts);
+  const environment = mountEnvironmentPage(boxAfter(readouts), controller);
   // Every change of the environment (the panel's, a loaded file's, an undo's) is stored and set again after
   // a reload; a restored run then sets its own over it, as at Start (environmentSettings.ts).
   keepEnvironmentAcrossReload(controller.environment, storage);
@@ -48,9 +44,9 @@ export function mountSideColumn(
     geodesy: () => parts.map().geodesy,
     notify,
   });
-  const replayPanel = mountReplayTimeline(after(autopilotBox), replay.handlers);
+  const replayPanel = mountReplayTimeline(boxAfter(autopilotBox), replay.handlers);
   // On the loop's tick, not a timer: the timeline follows the run, and a replay stops at its end.
   controller.events.on('afterFrame', () => replayPanel.update(replay.tick()));
-  mountPageImports(after(autopilotBox), { ...parts, autopilot: autopilot.panel });
+  mountPageImports(boxAfter(autopilotBox), { ...parts, autopilot: autopilot.panel });
   return { environment, autopilot, replay };
 }
