@@ -105,6 +105,23 @@ export function scenarioShips(scenario: Scenario, land: LandIndex | null = null)
   return [...scenario.ships, ...generatedShips(scenario, land)];
 }
 
+/**
+ * The CLI's ships for `scenario` with `land` (the file's, then the generated traffic), or the
+ * CLI's refusal of its traffic (no start on water found, a bad range…): the page decides a load
+ * by the same verdict the CLI exits on.
+ */
+export function cliScenarioShips(
+  scenario: Scenario,
+  land: LandIndex | null,
+): { readonly ships: ScenarioShip[] } | { readonly issues: readonly string[] } {
+  try {
+    return { ships: scenarioShips(scenario, land) };
+  } catch (e) {
+    if (e instanceof TrafficError) return { issues: e.issues };
+    throw e;
+  }
+}
+
 /** One line per ship whose hull outline at its start meets land (the file's path and name). */
 export function shipsOnLand(ships: readonly ScenarioShip[], land: LandIndex, fileShips: number): string[] {
   const issues: string[] = [];

@@ -7,6 +7,7 @@
 import { LAND_UNCHECKED } from '../app/land/lateLandAnswer';
 import { initialCommandDeg, showInForm } from '../app/form/loadedScenario';
 import { ScenarioError, type Scenario } from '../io/scenario';
+import { cliScenarioShips } from '../io/trafficScenario';
 import { PROGRESS_FROM_BYTES, loadScenarioFile, progressText } from '../io/scenarioLoadClient';
 import type { PageParts } from './pageParts';
 
@@ -34,11 +35,15 @@ export function scenarioLoader(d: ScenarioLoadDeps): (file: File) => void {
         const landLater = traffic.encounterStats().land === 'loading';
         const onLand = landLater ? [] : await traffic.startsOnLand(s.ships);
         if (onLand?.length) throw new ScenarioError(onLand);
+        // Its traffic as the CLI generates it (on water once the coastline is there), or the
+        // CLI's refusal of it — before anything is changed.
+        const cli = cliScenarioShips(s, controller.land);
+        if ('issues' in cli) throw new ScenarioError(cli.issues);
         const before = lateLand.beforeLoad();
         // showInForm refuses (throws) before it changes anything: then nothing was changed indeed.
         showInForm(form, s);
         const earlierRun = controller.state !== 'idle' ? d.keepForUndo('Load scenario') : null;
-        controller.useScenario(s);
+        controller.useScenario(s, cli.ships);
         d.setLoaded(s);
         // The file's command at t = 0, through the command path (the field shows it back).
         controller.setRudderCommandDeg(initialCommandDeg(s.ships[0]), 'form');

@@ -186,6 +186,68 @@ test('two files refused for land, both before the index: the page goes back to b
   expect((await shipNames(page))?.length).toBe(1);
 });
 
+/** A file the CLI refuses for its traffic: an area in inland France, no start on water for any ship. */
+const INLAND = {
+  ...example,
+  name: 'Traffic inland',
+  ships: [own],
+  traffic: { seed: 1, count: 10, area: { south: 45, west: 2, north: 46, east: 3 } },
+};
+/** What the CLI says of INLAND's traffic (and the page once the coastline is there). */
+const INLAND_REFUSED = 'traffic.area: no start on water and clear of the other ships found for ship 1';
+
+test('the fixture: the CLI refuses traffic whose area is all land', () => {
+  const refused = cli(INLAND);
+  expect(refused.code).toBe(2);
+  expect(refused.stderr).toContain(INLAND_REFUSED);
+});
+
+for (const when of ['idle', 'started'] as const)
+  test(`traffic the CLI refuses (its area all land), loaded before the index is ready (${when}): refused when it comes, and Start never runs it`, async ({
+    page,
+  }) => {
+    const release = await openHeld(page);
+    await loadScenario(page, INLAND, 'inland.json');
+    await expect(page.locator('#notice')).toContainText('Loaded "Traffic inland": 1 ship(s)');
+    expect(await landState(page)).toBe('loading');
+    if (when === 'started') {
+      await start(page);
+      await expect.poll(async () => (await shipNames(page))?.length).toBe(11);
+    }
+    release();
+    const banner = page.locator('#error-banner');
+    await expect(banner).toContainText(`inland.json was refused — ${INLAND_REFUSED}`, { timeout: 60_000 });
+    await expect(banner).toContainText(
+      when === 'started'
+        ? 'Found once the coastline was ready: the run started from it is stopped; the page is back to before the load.'
+        : 'Found once the coastline was ready: the page is back to before the load.',
+    );
+    await expect(banner).not.toContainText('check failed');
+    expect(await page.evaluate(() => window.__mts.state())).toBe('idle');
+    // Start runs what is there now: the form's own ship, none of the file's traffic
+    await start(page);
+    await expect.poll(() => shipNames(page)).toEqual(['Own ship']);
+  });
+
+test('traffic the CLI refuses, loaded once the index is ready: refused at once and nothing changed', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  await openApp(page);
+  await expect.poll(() => landState(page), { timeout: 60_000 }).toBe('ready');
+  const lat0 = await field(page, 'Latitude (°)').inputValue();
+  await start(page);
+  await page.waitForFunction(() => (window.__mts.snapshot()?.tS ?? 0) >= 1);
+  await loadScenario(page, INLAND, 'inland.json');
+  await expect(page.locator('#error-banner')).toContainText(`inland.json was not loaded — ${INLAND_REFUSED}`);
+  await expect(page.locator('#error-banner')).toContainText('Nothing was changed.');
+  // the run goes on, not kept away behind an Undo; the form is as it was
+  await expect(page.getByText('Load scenario: your run at t =')).toHaveCount(0);
+  expect(await page.evaluate(() => window.__mts.state())).toBe('running');
+  expect(await field(page, 'Latitude (°)').inputValue()).toBe(lat0);
+  expect((await shipNames(page))?.length).toBe(1);
+});
+
 for (const when of ['before Start', 'after Start'] as const)
   test(`a file the CLI accepts, loaded before the index is ready, runs all its ships (index ${when})`, async ({
     page,
@@ -249,4 +311,31 @@ test('traffic generated before the index is ready and already running keeps its 
   );
   expect(await page.evaluate(() => window.__mts.state())).toBe('running');
   expect(await shipNames(page)).toEqual(names);
+});
+
+test('traffic generated before the index is ready in an area all land: removed when it comes (the CLI places none), Start runs the own ship only', async ({
+  page,
+}) => {
+  const release = await openHeld(page);
+  await page.locator('summary', { hasText: 'Generate traffic' }).click();
+  const gen = page.locator('.generate-form');
+  await gen.getByLabel('Seed').fill('1');
+  await gen.getByLabel('Ships').fill('10');
+  for (const [label, v] of [
+    ['South (°)', '45'],
+    ['West (°)', '2'],
+    ['North (°)', '46'],
+    ['East (°)', '3'],
+  ])
+    await gen.getByLabel(label, { exact: true }).fill(v);
+  await gen.getByRole('button', { name: 'Generate traffic' }).click();
+  await expect(page.locator('#notice')).toContainText('Generated 10 ships (seed 1). Press Start.');
+  release();
+  await expect(page.locator('#error-banner')).toContainText(
+    `Traffic was not generated again with the coastline — ${INLAND_REFUSED}`,
+    { timeout: 60_000 },
+  );
+  await expect(page.locator('#error-banner')).toContainText('the ships generated without it are removed.');
+  await start(page);
+  await expect.poll(() => shipNames(page)).toEqual(['Own ship']);
 });

@@ -10,6 +10,8 @@
  * - a run going whose ships are all on water is not the file's as loaded (edited, or brought back
  *   from before it): it goes on, and the form is put back under it only when it is known to come
  *   from before the load;
+ * - a file whose traffic the CLI refuses once the coastline is there (no start on water in its
+ *   area) is refused the same way, and a run or kept run with that traffic is the file's;
  * - a run restored by a reload before the answer (its file never checked) is checked the same way.
  *
  * The decisions take their inputs from `LateLandDeps`, so they are tested without the DOM.
@@ -31,6 +33,11 @@ export interface LateLandDeps<Before> {
   hideUndo(): void;
   /** The CLI's message per ship starting on land ([]: none; null: the coastline is not available). */
   startsOnLand(ships: readonly ScenarioShip[]): Promise<string[] | null>;
+  /**
+   * Are some of `ships` the traffic of `s` as the page generated it without the coastline, when
+   * the CLI refuses that traffic (no start on water)? Such a run is the file's, wherever its ships are.
+   */
+  refusedTrafficIn(s: Scenario, ships: readonly ScenarioShip[] | null | undefined): boolean;
   /** Ends the run going now (and forgets the saved one). */
   stopRun(): void;
   /** Puts the form, file, template, queue and environment back as they were before a load. */
@@ -67,10 +74,12 @@ export async function lateLandAnswer<Before>(
   const why = issues.join('; ');
   const refused = `${fileName} was refused — ${why}. Found once the coastline was ready`;
   const kept = deps.keptRun();
-  const [runOnLand, keptOnLand] = await Promise.all([
+  const [runShipsOnLand, keptShipsOnLand] = await Promise.all([
     anyOnLand(deps, deps.runShips()),
     anyOnLand(deps, kept?.ships),
   ]);
+  const runOnLand = runShipsOnLand || deps.refusedTrafficIn(s, deps.runShips());
+  const keptOnLand = keptShipsOnLand || deps.refusedTrafficIn(s, kept?.ships);
   const target = undoTarget(pending);
   // A run of a refused file is never offered back, whatever the page shows now.
   const dropKept = () => {

@@ -8,8 +8,9 @@ import { DEFAULT_DT_S } from '../../sim/world/world';
 import { clearSavedRun } from '../persist/session';
 import { uncheckedLoad, type KeptRun, type UncheckedLoad } from './lateLandCheck';
 import { checkRestoredRun, lateLandAnswer, type LateLandDeps } from './lateLandAnswer';
-import { RUN_TRAFFIC_UNCHECKED, trafficWithLand } from '../traffic/trafficWithLand';
+import { RUN_TRAFFIC_UNCHECKED, hasAnyOf, trafficWithLand } from '../traffic/trafficWithLand';
 import type { Scenario, ScenarioShip } from '../../io/scenario';
+import { cliScenarioShips, generatedShips, scenarioShips } from '../../io/trafficScenario';
 
 /** What the page was before a load, to put back if the load is undone. */
 export interface BeforeLoad {
@@ -45,6 +46,10 @@ export class LateLand {
   private cameBack: { kept: KeptRun; world: unknown } | null = null;
   private lastUnchecked: UncheckedLoad<BeforeLoad> | null = null;
   private loadedQueue: readonly ScenarioShip[] | null = null;
+  /** A file's ships as the CLI builds them once the coastline is there (its late answer's). */
+  private withLand: { s: Scenario; ships: ScenarioShip[] } | null = null;
+  /** Files whose traffic the CLI refuses with the coastline (found by their late answer). */
+  private readonly trafficRefused = new WeakSet<Scenario>();
   private readonly deps: LateLandDeps<BeforeLoad>;
 
   constructor(private readonly page: LateLandPage) {
@@ -56,6 +61,8 @@ export class LateLand {
       keptRun: () => this.onOffer,
       hideUndo: () => this.hideUndo(),
       startsOnLand: (ships) => page.startsOnLand(ships),
+      refusedTrafficIn: (s, ships) =>
+        this.trafficRefused.has(s) && !!ships?.length && hasAnyOf(ships, generatedShips(s)),
       stopRun: () => {
         c.reset();
         clearSavedRun(page.storage);
@@ -64,7 +71,9 @@ export class LateLand {
       onWater: (s) => {
         // Its traffic, generated before the coastline came, again on water (trafficWithLand.ts).
         if (page.loaded() !== s || !s.traffic || !c.land || !this.loadedQueue) return;
-        const again = trafficWithLand(c.queue, this.loadedQueue, s, c.land, c.runShips);
+        const land = c.land;
+        const withLand = () => (this.withLand?.s === s ? this.withLand.ships : scenarioShips(s, land));
+        const again = trafficWithLand(c.queue, this.loadedQueue, withLand, c.runShips);
         if (again.kind === 'running') page.notify(RUN_TRAFFIC_UNCHECKED, 'error');
       },
       notify: (m, kind) => page.notify(m, kind),
@@ -93,12 +102,28 @@ export class LateLand {
     if (!landLater) return;
     const pending = uncheckedLoad(before, earlierRun, this.lastUnchecked);
     this.lastUnchecked = pending;
-    void this.page
-      .startsOnLand(s.ships)
+    void this.cliIssues(s)
       .then((issues) => lateLandAnswer(this.deps, s, fileName, loaded, pending, issues))
       .catch((e: Error) =>
         this.page.notify(`${fileName}: the late coastline check failed (${e.message}).`, 'error'),
       );
+  }
+
+  /**
+   * The CLI's verdict on file `s` once the coastline is there: its ships starting on land, then
+   * its traffic's refusal (no start on water); null when the coastline is not available.
+   */
+  private async cliIssues(s: Scenario): Promise<string[] | null> {
+    const onLand = await this.page.startsOnLand(s.ships);
+    const land = this.page.controller.land;
+    if (onLand === null || !s.traffic || !land) return onLand;
+    const cli = cliScenarioShips(s, land);
+    if ('ships' in cli) {
+      this.withLand = { s, ships: cli.ships };
+      return onLand;
+    }
+    this.trafficRefused.add(s);
+    return [...onLand, ...cli.issues];
   }
 
   /** The Undo bar offers `kept` now. */

@@ -327,14 +327,15 @@ export class Controller implements SimCommands {
   /** The coastline for generated traffic (the encounter worker's index, once built): the CLI's ships. */
   land: LandIndex | null = null;
 
-  useScenario(s: Scenario): void {
+  /** `ships`: the scenario's ships as the CLI builds them (the caller may have them already). */
+  useScenario(s: Scenario, ships: readonly ScenarioShip[] = scenarioShips(s, this.land)): void {
     this.template = { ship: s.ships[0], dtS: s.dtS, encounters: s.encounters };
     this.environment.set(s.environment);
     this.telegraph.setIdleAstern(s.ships[0].model.type === 'mmg');
     const atStart = (s.ships[0].engineCommands ?? []).filter((c) => c.atS <= 0).pop();
     if (!this.world) this.telegraph.order('control', atStart?.order ?? 'full_ahead');
     // The file's other ships, then its generated traffic (same seed, same ships).
-    this.queue.replace(scenarioShips(s, this.land).slice(1));
+    this.queue.replace(ships.slice(1));
     this.helmPath.setIdleLimit(degToRad(s.ships[0].rudder.maxDeg));
   }
 

@@ -18,10 +18,10 @@ import { toAlarmEvents, type AlarmEvent } from './alarms';
 import { buildTrafficRows, fillKinematics, kinematicsFromFrame, TrafficRows } from './trafficRows';
 import { shipFromForm } from '../form/formScenario';
 import { validateScenario, ScenarioError, type Scenario, type ScenarioShip } from '../../io/scenario';
-import { scenarioShips } from '../../io/trafficScenario';
+import { TrafficError, scenarioShips } from '../../io/trafficScenario';
 import { DEFAULT_ENCOUNTERS, type TrafficEvent } from '../../sim/traffic/encounters';
 import { EncounterClient } from './encounterClient';
-import { RUN_TRAFFIC_UNCHECKED, trafficWithLand, type TrafficAgain } from './trafficWithLand';
+import { RUN_TRAFFIC_UNCHECKED, hasAnyOf, trafficWithLand, type TrafficAgain } from './trafficWithLand';
 import { frameSlot } from '../../frame/frameSlot';
 import type { MapView } from '../../map/mapView';
 import { boundsOfPoints, withMinSpan } from '../../map/traffic/bounds';
@@ -238,12 +238,23 @@ export function mountTrafficView(deps: TrafficViewDeps): TrafficView {
     if (!g || !encounters.land) return;
     let again: TrafficAgain;
     try {
-      again = trafficWithLand(controller.queue, g.queue, g.s, encounters.land, controller.runShips);
+      const land = encounters.land;
+      again = trafficWithLand(controller.queue, g.queue, () => scenarioShips(g.s, land), controller.runShips);
     } catch (e) {
-      return deps.notify(
-        `Traffic was not generated again with the coastline — ${(e as Error).message}.`,
-        'error',
-      );
+      const why = e instanceof TrafficError ? e.issues.join('; ') : (e as Error).message;
+      // The CLI refuses that traffic: it is not run, nor left queued to be run.
+      const run = controller.runShips;
+      let what = '';
+      if (run && hasAnyOf(run, g.queue)) {
+        controller.reset();
+        what = ': the run with it is stopped';
+      } else if (!run && controller.queue.list === g.queue) {
+        controller.queue.replace([]);
+        lastQueue = controller.queue.list;
+        deps.queueChanged();
+        what = ': the ships generated without it are removed';
+      }
+      return deps.notify(`Traffic was not generated again with the coastline — ${why}${what}.`, 'error');
     }
     if (again.kind === 'running') return deps.notify(RUN_TRAFFIC_UNCHECKED, 'error');
     if (again.kind === 'kept') return;

@@ -5,9 +5,7 @@
  * every edit, so Remove or Add ship since keeps the user's queue), and only when idle; a run
  * going with that traffic keeps its ships and is said to be unchecked.
  */
-import { scenarioShips } from '../../io/trafficScenario';
-import type { Scenario, ScenarioShip } from '../../io/scenario';
-import type { LandIndex } from '../../sim/traffic/landIndex';
+import type { ScenarioShip } from '../../io/scenario';
 import type { ShipQueue } from '../run/shipQueue';
 
 export type TrafficAgain =
@@ -22,19 +20,23 @@ export type TrafficAgain =
 export const RUN_TRAFFIC_UNCHECKED =
   "The run's traffic was generated before the coastline was ready and was not checked for land: Reset and Generate again (or load the file again) for the CLI's ships.";
 
+/** `withLand`: the scenario's ships as the CLI builds them with the coastline (called only when used). */
 export function trafficWithLand(
   queue: ShipQueue,
   put: readonly ScenarioShip[],
-  s: Scenario,
-  land: LandIndex,
+  withLand: () => ScenarioShip[],
   runShips: readonly ScenarioShip[] | null,
 ): TrafficAgain {
-  if (runShips)
-    return put.some((x) => runShips.some((r) => sameStart(r, x))) ? { kind: 'running' } : { kind: 'kept' };
+  if (runShips) return hasAnyOf(runShips, put) ? { kind: 'running' } : { kind: 'kept' };
   if (queue.list !== put) return { kind: 'kept' };
-  const ships = scenarioShips(s, land);
+  const ships = withLand();
   queue.replace(ships.slice(1));
   return { kind: 'replaced', ships };
+}
+
+/** Has `run` (a run's or a kept run's ships) any of `ships`? */
+export function hasAnyOf(run: readonly ScenarioShip[], ships: readonly ScenarioShip[]): boolean {
+  return ships.some((x) => run.some((r) => sameStart(r, x)));
 }
 
 /** The run has that ship (a Start copies the queue's ships: same name, same start). */

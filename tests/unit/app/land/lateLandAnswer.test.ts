@@ -17,6 +17,8 @@ function page(o: {
   kept?: KeptRun | null;
   loaded?: boolean;
   cameBack?: KeptRun;
+  /** The file's traffic as generated without the coastline, when the CLI refuses it. */
+  refusedTraffic?: ScenarioShip[];
 }) {
   const log: string[] = [];
   const state = { run: o.run ?? null, kept: o.kept ?? null, messages: [] as string[] };
@@ -27,6 +29,8 @@ function page(o: {
     keptRun: () => state.kept,
     hideUndo: () => (log.push('hide'), (state.kept = null)),
     startsOnLand: async (ships) => ships.filter((s) => s.start.latDeg >= 60).map((s) => `${s.name} on land`),
+    refusedTrafficIn: (_s, ships) =>
+      !!o.refusedTraffic && !!ships?.some((x) => o.refusedTraffic?.includes(x)),
     stopRun: () => (log.push('stop'), (state.run = null)),
     undoLoad: (before) => log.push(`undo to ${before}`),
     onWater: () => log.push('water'),
@@ -97,6 +101,26 @@ describe('the late coastline answer for a file found on land', () => {
     await lateLandAnswer(p.deps, file, 'f.json', 'Loaded', uncheckedLoad('before', earlier, null), [ISSUE]);
     expect(p.log).toEqual(['undo to before']);
     expect(p.state.messages[0]).toContain('your run goes on; the page is back to before the load.');
+  });
+
+  it("traffic the CLI refuses: a run with it is the file's and is stopped, though every ship is on water", async () => {
+    const traffic = [ship('Traffic 1', 10), ship('Traffic 2', 20)];
+    const p = page({ run: [ship('Own', 10), ...traffic], refusedTraffic: traffic });
+    const earlier = kept('earlier', [ship('Mine', 10)], p.log);
+    const why = 'traffic.area: no start on water';
+    await lateLandAnswer(p.deps, file, 'f.json', 'Loaded', uncheckedLoad('before', earlier, null), [why]);
+    expect(p.log).toEqual(['stop', 'undo to before', 'offer earlier']);
+    expect(p.state.messages[0]).toBe(
+      `f.json was refused — ${why}. Found once the coastline was ready: the run started from it is stopped; the page is back to before the load (Undo brings back the run it replaced).`,
+    );
+  });
+
+  it('…and a kept run with that traffic is not offered back', async () => {
+    const traffic = [ship('Traffic 1', 10)];
+    const p = page({ refusedTraffic: traffic });
+    p.state.kept = kept('file run', [ship('Own', 10), ...traffic], p.log);
+    await lateLandAnswer(p.deps, file, 'f.json', 'Loaded', uncheckedLoad('before', null, null), ['traffic']);
+    expect(p.log).toEqual(['hide', 'undo to before']);
   });
 
   it('on water: nothing undone, the file goes on (its traffic again with the coastline)', async () => {

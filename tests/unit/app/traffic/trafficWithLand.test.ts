@@ -12,6 +12,7 @@ const example = JSON.parse(readFileSync('examples/singapore-strait-traffic.json'
 const area = { south: 1.1, west: 103.6, north: 1.4, east: 104.2 };
 const s = loadScenario(JSON.stringify({ ...example, traffic: { seed: 1, count: 200, area } }));
 const land = landIndex10m();
+const withLand = () => scenarioShips(s, land);
 
 /** A queue as a load before the coastline left it, and the list that load put there. */
 function loaded() {
@@ -23,7 +24,7 @@ function loaded() {
 describe('traffic generated before the coastline, again with it', () => {
   it('replaces the queue with the CLI ships while it is still what the load put there', () => {
     const { queue, put } = loaded();
-    const r = trafficWithLand(queue, put, s, land, null);
+    const r = trafficWithLand(queue, put, withLand, null);
     const cli = scenarioShips(s, land);
     expect(r).toEqual({ kind: 'replaced', ships: cli });
     expect(queue.list).toEqual(cli.slice(1));
@@ -34,16 +35,16 @@ describe('traffic generated before the coastline, again with it', () => {
     const { queue, put } = loaded();
     queue.remove(0);
     const edited = queue.list;
-    expect(trafficWithLand(queue, put, s, land, null)).toEqual({ kind: 'kept' });
+    expect(trafficWithLand(queue, put, withLand, null)).toEqual({ kind: 'kept' });
     expect(queue.list).toBe(edited);
   });
 
   it('a run going with that traffic keeps its ships, and is said to be unchecked; another run is left alone', () => {
     const { queue, put } = loaded();
-    expect(trafficWithLand(queue, put, s, land, [s.ships[0], ...put.map((x) => ({ ...x }))])).toEqual({
+    expect(trafficWithLand(queue, put, withLand, [s.ships[0], ...put.map((x) => ({ ...x }))])).toEqual({
       kind: 'running',
     });
-    expect(trafficWithLand(queue, put, s, land, [s.ships[0]])).toEqual({ kind: 'kept' });
+    expect(trafficWithLand(queue, put, withLand, [s.ships[0]])).toEqual({ kind: 'kept' });
     expect(queue.list).toBe(put);
   });
 });
