@@ -30,6 +30,8 @@ import { mountNotices } from './page/notices';
 import { mountPageMap } from './page/pageMap';
 import type { PageParts } from './page/pageParts';
 import { openPageSession } from './page/pageSession';
+import { openThisTab, tabStorage } from './app/persist/tabSessions';
+import { mountStoredRuns } from './ui/storedRuns';
 import { runKeeper } from './page/runKeeper';
 import { controllerViews, subscribeRunViews, type RunViewParts } from './page/runViews';
 import { scenarioLoader } from './page/scenarioLoad';
@@ -39,6 +41,8 @@ import { toolbarActions } from './page/toolbarActions';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
+// This tab's session (each tab keeps its own run), read before anything restores from it.
+const tab = openThisTab(tabStorage(), localStorage, Date.now());
 const notices = mountNotices($('notice'), $('error-banner'));
 const { notify } = notices;
 const form = mountInputPanel($('inputs'));
@@ -87,7 +91,7 @@ const map = mountPageMap({
 });
 const side = mountSideColumn($('readouts'), parts, () => loadedScenario, localStorage);
 const undo = mountUndoBar(notices.errorBanner);
-const keepForUndo = runKeeper({ ...parts, storage: localStorage, undo });
+const keepForUndo = runKeeper({ ...parts, storage: localStorage, sessionKey: tab.localKey, undo });
 
 const loadFile = scenarioLoader({ ...parts, setLoaded: (s) => (loadedScenario = s) });
 const toolbar = mountToolbar($('toolbar'), {
@@ -108,6 +112,7 @@ const lateLand = new LateLand({
   controller,
   form,
   storage: localStorage,
+  sessionKey: tab.localKey,
   loaded: () => loadedScenario,
   setLoaded: (s) => (loadedScenario = s),
   startsOnLand: (ships) => traffic.startsOnLand(ships),
@@ -147,7 +152,8 @@ mountSettingsPanel($('settings'), {
 });
 
 // What a reload would otherwise lose: the inputs at once, the run once the map is shown.
-const session = openPageSession({ ...parts, storage: localStorage });
+const storedRuns = mountStoredRuns(notices.errorBanner);
+const session = openPageSession({ ...parts, storage: localStorage, tab, storedRuns });
 refreshToolbar();
 // The Controls panel and the keyboard start from the command the form shows, not from 0.
 const formCommandDeg = form.value('rudderCommandDeg');

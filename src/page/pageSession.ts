@@ -3,8 +3,12 @@
  * run — its exact checkpoint in IndexedDB under this page's key (app/persist/sessionSaver.ts), or in
  * localStorage alone, said once, where IndexedDB cannot be used. Read back at page load: the
  * texts at once, the run once the map is shown (its checkpoint is read while the map is made).
+ * Each tab keeps its own session (app/persist/tabSessions.ts): a fresh tab lists the runs other
+ * tabs kept ("Stored runs") and resumes the one picked.
  */
-import { loadSession } from '../app/persist/session';
+import type { SavedSession } from '../app/persist/session';
+import { markResumed, type StoredRunEntry, type ThisTab } from '../app/persist/tabSessions';
+import type { StoredRunsList } from '../ui/storedRuns';
 import { restoreRun, type RestoreInfo } from '../app/persist/runRestore';
 import { runToRestore } from '../app/persist/runTail';
 import { openRunStore } from '../app/persist/runStore';
@@ -16,6 +20,10 @@ export type PageSessionDeps = Pick<
   'controller' | 'form' | 'map' | 'showRestoredRoute' | 'notify'
 > & {
   readonly storage: Storage;
+  /** This tab: its id, its session, the other tabs' runs (read at page load). */
+  readonly tab: ThisTab;
+  /** Where a fresh tab lists the other tabs' runs. */
+  readonly storedRuns: StoredRunsList;
 };
 
 export interface PageSession {
@@ -29,29 +37,51 @@ export interface PageSession {
   saveStats(): SaveStats;
 }
 
+/** 'Run of "Own ship" at t = 120.0 s, 2 ship(s), saved 22/12/2026, 11:02' */
+function lineText(e: StoredRunEntry): string {
+  const name = e.name ? ` of "${e.name}"` : '';
+  const at = e.tS !== null ? ` at t = ${e.tS.toFixed(1)} s` : '';
+  const ships = e.ships !== null ? `, ${e.ships} ship(s)` : '';
+  const when =
+    e.savedAtMs !== null
+      ? `, saved ${new Date(e.savedAtMs).toLocaleString(undefined, { dateStyle: 'short', timeStyle: 'short' })}`
+      : '';
+  return `Run ${name}${at}${ships}${when}`;
+}
+
 /** Reads the saved session and puts the form's texts and the time scale back at once. */
 export function openPageSession(d: PageSessionDeps): PageSession {
-  const { controller, form, storage } = d;
-  const saved = loadSession(storage);
+  const { controller, form, storage, tab } = d;
+  const saved = tab.saved;
   const runStore = openRunStore();
   runStore.catch(() => {}); // the saver says why, once, when there is a run to save
-  const storedRead = saved?.stored
-    ? runStore.then(async (store) => {
-        const t0 = performance.now();
-        const cp = await store.get(saved.stored!.key);
-        return { cp, readMs: performance.now() - t0 };
-      })
-    : null;
-  storedRead?.catch(() => {});
+  /** The checkpoint a session points at, read from the store (while the map is made). */
+  const readStored = (session: SavedSession | null) => {
+    const key = session?.stored?.key;
+    if (!key) return null;
+    const read = runStore.then(async (store) => {
+      const t0 = performance.now();
+      const cp = await store.get(key);
+      return { cp, readMs: performance.now() - t0 };
+    });
+    read.catch(() => {});
+    return read;
+  };
+  const storedRead = readStored(saved);
   let info: RestoreInfo | null = null;
   /** True until the saved run is restored (or found not restorable): no save overwrites it before. */
   let restoring = true;
-  if (saved) {
-    form.restoreTexts(saved.texts);
-    if (saved.timeScale) controller.setTimeScale(saved.timeScale);
-  }
+  const texts = saved?.texts ?? tab.texts;
+  if (texts) form.restoreTexts(texts);
+  if (saved?.timeScale) controller.setTimeScale(saved.timeScale);
 
-  const saver = new SessionSaver({ storage, store: runStore, key: newSessionKey(), notify: d.notify });
+  const saver = new SessionSaver({
+    storage,
+    store: runStore,
+    key: newSessionKey(),
+    localKey: tab.localKey,
+    notify: d.notify,
+  });
   const run = {
     get world() {
       return controller.currentWorld;
@@ -64,30 +94,62 @@ export function openPageSession(d: PageSessionDeps): PageSession {
     saver.save(form.texts(), controller.timeScale, run, leaving);
   };
 
+  /** Restores `session`'s run (its checkpoint read by `read`, if in the store); says how. */
+  const restoreFrom = async (session: SavedSession | null, read: ReturnType<typeof readStored>) => {
+    let readMs: number | undefined;
+    let toRestore = session?.run;
+    if (read) {
+      const got = await read;
+      readMs = got.readMs;
+      toRestore = { ...runToRestore(got.cp, session?.stored?.tail), checkpoint: got.cp };
+    }
+    if (!toRestore || toRestore.stepCount <= 0) return false;
+    const s = toRestore.scenario;
+    controller.queue.replace(s.ships.slice(1));
+    // Before the first draw: the map trails every ship it is not told otherwise about (the
+    // traffic view tells it at its next frame) — a 5 000-ship fleet's first draw would build
+    // 5 000 outlines and trails. The own ships, as the traffic view trails them in a big fleet.
+    const own = s.ships.flatMap((x, i) => ((x.role ?? 'own') === 'own' ? [i] : []));
+    d.map().setShipStyle({ trailed: own.length ? own : [0], selected: [] });
+    info = { ...restoreRun(controller, s, toRestore.stepCount, toRestore.checkpoint), readMs };
+    d.showRestoredRoute();
+    return true;
+  };
+
+  /** A fresh tab: the other tabs' runs, each to resume here (a copy: that tab keeps its own). */
+  const offerOthers = () => {
+    d.storedRuns.show(
+      tab.others.map((e) => ({
+        text: lineText(e),
+        resume: () => {
+          restoring = true;
+          void restoreFrom(e.session, readStored(e.session))
+            .then((done) => {
+              if (!done) throw new Error('it has no steps');
+              markResumed(storage, e, tab.id);
+              d.notify(
+                `Resumed the run at t = ${controller.currentSnapshot?.tS.toFixed(1)} s, paused. Press Resume to go on.${info?.note ?? ''}`,
+              );
+            })
+            .catch((err: Error) => d.notify(`That run could not be resumed (${err.message}).`, 'error'))
+            .finally(() => (restoring = false));
+        },
+      })),
+    );
+  };
+  // A run started here (Start, a load, a trial): the offer is over.
+  controller.events.on('runStarted', () => {
+    if (!restoring) d.storedRuns.hide();
+  });
+
   const restore = async (mapShown: Promise<void>) => {
     try {
       await mapShown;
-      let readMs: number | undefined;
-      let toRestore = saved?.run;
-      if (storedRead) {
-        const got = await storedRead;
-        readMs = got.readMs;
-        toRestore = { ...runToRestore(got.cp, saved?.stored?.tail), checkpoint: got.cp };
-      }
-      if (toRestore && toRestore.stepCount > 0) {
-        const s = toRestore.scenario;
-        controller.queue.replace(s.ships.slice(1));
-        // Before the first draw: the map trails every ship it is not told otherwise about (the
-        // traffic view tells it at its next frame) — a 5 000-ship fleet's first draw would build
-        // 5 000 outlines and trails. The own ships, as the traffic view trails them in a big fleet.
-        const own = s.ships.flatMap((x, i) => ((x.role ?? 'own') === 'own' ? [i] : []));
-        d.map().setShipStyle({ trailed: own.length ? own : [0], selected: [] });
-        info = { ...restoreRun(controller, s, toRestore.stepCount, toRestore.checkpoint), readMs };
-        d.showRestoredRoute();
+      if (await restoreFrom(saved, storedRead))
         d.notify(
-          `Restored your run at t = ${controller.currentSnapshot?.tS.toFixed(1)} s. Press Resume to go on.${info.note}`,
+          `Restored your run at t = ${controller.currentSnapshot?.tS.toFixed(1)} s. Press Resume to go on.${info?.note ?? ''}`,
         );
-      }
+      else if (tab.others.length) offerOthers();
     } catch (e) {
       d.notify(
         `Your previous run could not be restored (${(e as Error).message}); your inputs are kept.`,

@@ -10,6 +10,8 @@ import type { PageParts } from './pageParts';
 
 export type RunKeeperDeps = Pick<PageParts, 'controller' | 'lateLand' | 'showRestoredRoute' | 'notify'> & {
   readonly storage: Storage;
+  /** This tab's session key (app/persist/tabSessions.ts). */
+  readonly sessionKey: string;
   readonly undo: UndoBar;
 };
 
@@ -23,7 +25,7 @@ export function runKeeper(d: RunKeeperDeps): (what: string) => KeptRun | null {
     const rec = controller.recorded();
     const checkpoint = controller.checkpoint() ?? undefined;
     controller.reset();
-    clearSavedRun(d.storage);
+    clearSavedRun(d.storage, d.sessionKey);
     if (!rec) return null;
     const tS = (rec.stepCount * rec.scenario.dtS).toFixed(1);
     const kept: KeptRun = {

@@ -144,9 +144,7 @@ test('a file refused for land, started and the page reloaded before the index is
   // the page saves the run every 2 s (IndexedDB, or localStorage): wait for one saved after Start
   await page.waitForFunction(() => {
     const s = window.__mts.sessionSave();
-    return (
-      (s.writtenStepCount ?? 0) > 0 || (localStorage.getItem('mts.session.v1') ?? '').includes('"Other"')
-    );
+    return (s.writtenStepCount ?? 0) > 0 || (localStorage.getItem(s.localKey) ?? '').includes('"Other"');
   });
   await page.reload(); // the coastline is still held: the restored run comes back unchecked
   await expect(page.locator('#notice')).toContainText('Restored your run at t =');

@@ -75,7 +75,9 @@ async function pauseKeptInLocalStorage(page: Page, tS: number): Promise<ShipsSna
   await expect
     .poll(() =>
       page.evaluate(
-        (steps) => JSON.parse(localStorage.getItem('mts.session.v1')!).run?.checkpoint?.stepCount === steps,
+        (steps) =>
+          JSON.parse(localStorage.getItem(window.__mts.sessionSave().localKey)!).run?.checkpoint
+            ?.stepCount === steps,
         before.stepCount,
       ),
     )
@@ -107,7 +109,9 @@ test('a 5 000-ship run comes back from IndexedDB after a reload at a late time, 
     const save = await page.evaluate(() => window.__mts.sessionSave());
     expect(save.where).toBe('indexeddb');
     // Only a pointer in localStorage: the checkpoint is in IndexedDB.
-    const local = await page.evaluate(() => localStorage.getItem('mts.session.v1')!.length);
+    const local = await page.evaluate(
+      () => localStorage.getItem(window.__mts.sessionSave().localKey)!.length,
+    );
     expect(local).toBeLessThan(10_000);
     const info = await reloadAndRestore(page);
     expect(info.fromCheckpoint).toBe(true);
@@ -145,7 +149,7 @@ test('IndexedDB refusing the write (quota): the page says so once and keeps the 
     const setItem = Storage.prototype.setItem;
     window.__sessionSaves = 0;
     Storage.prototype.setItem = function (key: string, value: string) {
-      if (key === 'mts.session.v1') window.__sessionSaves++;
+      if (key.startsWith('mts.session.v1')) window.__sessionSaves++;
       return setItem.call(this, key, value);
     };
   });

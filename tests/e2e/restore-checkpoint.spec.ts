@@ -10,7 +10,8 @@ import { expect, test, type Page } from '@playwright/test';
 import { fillHandyShip, nextFrames, openApp, snapshot, waitForSimTime } from './page-helpers';
 import { reloadAndRestore } from './support/restore';
 
-const KEY = 'mts.session.v1';
+/** Where a tab's session is in localStorage: this prefix and the tab's id. */
+const TAB_PREFIX = 'mts.session.v1.tab.';
 
 /** The run so far as Save scenario writes it. */
 async function savedScenario(page: Page): Promise<unknown> {
@@ -33,8 +34,8 @@ async function checkpointWritten(page: Page, steps: number): Promise<void> {
  */
 async function longSession(page: Page, hours: number, scenario: unknown): Promise<void> {
   await page.evaluate(
-    ({ key, hours, scenario }) => {
-      const s = JSON.parse(localStorage.getItem(key)!);
+    ({ hours, scenario }) => {
+      const s = JSON.parse(localStorage.getItem(window.__mts.sessionSave().localKey)!);
       delete s.stored;
       const sc = scenario as { dtS: number; durationS: number; ships: { rudderCommands: unknown[] }[] };
       const steps = Math.round((hours * 3600) / sc.dtS);
@@ -47,19 +48,20 @@ async function longSession(page: Page, hours: number, scenario: unknown): Promis
       s.run = { scenario: sc, stepCount: steps };
       sessionStorage.setItem('inject-session', JSON.stringify(s));
     },
-    { key: KEY, hours, scenario },
+    { hours, scenario },
   );
 }
 
 test('a reload restores a long run from its checkpoint in constant time, exactly', async ({ page }) => {
   test.setTimeout(300_000);
-  await page.addInitScript((key) => {
+  await page.addInitScript((prefix) => {
     const s = sessionStorage.getItem('inject-session');
     if (s) {
-      localStorage.setItem(key, s);
+      // this tab's session (its id is kept in sessionStorage across the reload)
+      localStorage.setItem(`${prefix}${sessionStorage.getItem('mts.tab.v1')}`, s);
       sessionStorage.removeItem('inject-session');
     }
-  }, KEY);
+  }, TAB_PREFIX);
   await openApp(page);
   await page.getByRole('button', { name: 'Start' }).click();
   await waitForSimTime(page, 1);
@@ -67,7 +69,9 @@ test('a reload restores a long run from its checkpoint in constant time, exactly
   const paused = await snapshot(page);
   await checkpointWritten(page, paused.stepCount);
   // In IndexedDB; localStorage holds only a pointer to it.
-  expect(await page.evaluate((k) => JSON.parse(localStorage.getItem(k)!).run, KEY)).toBeUndefined();
+  expect(
+    await page.evaluate(() => JSON.parse(localStorage.getItem(window.__mts.sessionSave().localKey)!).run),
+  ).toBeUndefined();
   const scenario = await savedScenario(page);
   const figures: string[] = [];
   const restored: number[] = [];
@@ -79,7 +83,7 @@ test('a reload restores a long run from its checkpoint in constant time, exactly
     expect(byReplay.tS).toBeCloseTo(hours * 3600, 6);
     // The page saves the session (with its checkpoint, in IndexedDB) every 2 s.
     await checkpointWritten(page, byReplay.stepCount);
-    const size = await page.evaluate((k) => localStorage.getItem(k)!.length, KEY);
+    const size = await page.evaluate(() => localStorage.getItem(window.__mts.sessionSave().localKey)!.length);
     const fromCheckpoint = await reloadAndRestore(page);
     expect(fromCheckpoint.fromCheckpoint).toBe(true);
     expect(fromCheckpoint.readMs).toBeGreaterThan(0);

@@ -31,6 +31,8 @@ export interface LateLandPage {
   readonly controller: Controller;
   readonly form: LateLandForm;
   readonly storage: Storage;
+  /** This tab's session key (persist/tabSessions.ts). */
+  readonly sessionKey: string;
   /** The file the page shows (null: none), and setting it back. */
   loaded(): Scenario | null;
   setLoaded(s: Scenario | null): void;
@@ -65,7 +67,7 @@ export class LateLand {
         this.trafficRefused.has(s) && !!ships?.length && hasAnyOf(ships, generatedShips(s)),
       stopRun: () => {
         c.reset();
-        clearSavedRun(page.storage);
+        clearSavedRun(page.storage, page.sessionKey);
       },
       undoLoad: (before) => this.undoLoad(before),
       onWater: (s) => {

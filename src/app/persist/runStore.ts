@@ -21,8 +21,8 @@ export interface RunStore {
   put(key: string, cp: RunCheckpoint, scenarioId: number, withScenario: boolean): Promise<void>;
   /** The checkpoint stored under `key`; rejects, saying why, if there is none or it is not one. */
   get(key: string): Promise<RunCheckpoint>;
-  /** Deletes every record but `key`'s (runs of earlier page sessions, no longer pointed at). */
-  deleteAllBut(key: string | null): Promise<void>;
+  /** Deletes every record but those of `keep` (runs of earlier page sessions no tab points at). */
+  deleteAllBut(keep: ReadonlySet<string>): Promise<void>;
 }
 
 interface CheckpointRecord {
@@ -100,11 +100,12 @@ class IdbRunStore implements RunStore {
     return cp;
   }
 
-  async deleteAllBut(key: string | null): Promise<void> {
+  async deleteAllBut(keep: ReadonlySet<string>): Promise<void> {
     const tx = this.db.transaction(RUNS, 'readwrite');
     const runs = tx.objectStore(RUNS);
     const keys = await request(runs.getAllKeys());
-    for (const k of keys) if (k !== key && (key === null || k !== scenarioKey(key))) runs.delete(k);
+    const kept = new Set([...keep].flatMap((k) => [k, scenarioKey(k)]));
+    for (const k of keys) if (typeof k !== 'string' || !kept.has(k)) runs.delete(k);
     await finished(tx);
   }
 }

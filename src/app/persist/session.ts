@@ -12,7 +12,10 @@ import { encodePackedCheckpoint, packedByteLength } from '../../sim/packed/index
 import { parseRunCheckpoint, type RunCheckpoint } from './runRestore';
 import { parseRunTail, type RunTail } from './runTail';
 
-const KEY = 'mts.session.v1';
+/** The one session of earlier builds (tabSessions.ts takes it over). */
+export const LEGACY_SESSION_KEY = 'mts.session.v1';
+/** Each tab's session is under this prefix and the tab's id (tabSessions.ts). */
+export const TAB_SESSION_PREFIX = 'mts.session.v1.tab.';
 
 /** A checkpoint longer than this (characters) is not put in localStorage: it would not fit. */
 export const MAX_SESSION_CHECKPOINT_CHARS = 4_000_000;
@@ -32,6 +35,19 @@ export interface SavedSession {
   /** The run is in IndexedDB under this key. */
   stored?: StoredRunPointer;
   timeScale?: number;
+  /** When it was saved (wall clock, ms): the newest inputs for a fresh tab, the list's order. */
+  savedAtMs?: number;
+  /** What a fresh tab says of the run, to offer it (its checkpoint is read only when resumed). */
+  about?: RunAbout;
+  /** Set when a fresh tab resumed this run: it is not offered again (tabSessions.ts). */
+  movedTo?: string;
+}
+
+/** A stored run in a few words: how far it ran, how many ships, its first ship's name. */
+export interface RunAbout {
+  readonly tS: number;
+  readonly ships: number;
+  readonly name?: string;
 }
 
 /** What saveSession kept: all, the run without its checkpoint (and why), or nothing. */
@@ -48,16 +64,18 @@ function checkpointText(cp: RunCheckpoint, maxChars: number): string | null {
 /** Saves `s`; if it does not fit, saves it without the checkpoint. Returns what was kept. */
 export function saveSession(
   storage: Storage,
-  s: SavedSession,
+  session: SavedSession,
   maxCheckpointChars = MAX_SESSION_CHECKPOINT_CHARS,
+  key = LEGACY_SESSION_KEY,
 ): SaveResult {
+  const s = session.savedAtMs === undefined ? { ...session, savedAtMs: Date.now() } : session;
   const cp = s.run?.checkpoint;
   const text = cp ? checkpointText(cp, maxCheckpointChars) : null;
   const bare = s.run ? { ...s, run: { scenario: s.run.scenario, stepCount: s.run.stepCount } } : s;
   if (!cp || text !== null) {
     try {
       const run = s.run && cp ? { ...bare.run, checkpoint: { ...cp, data: text } } : bare.run;
-      storage.setItem(KEY, JSON.stringify({ ...bare, ...(run ? { run } : {}) }));
+      storage.setItem(key, JSON.stringify({ ...bare, ...(run ? { run } : {}) }));
       return 'all';
     } catch {
       // Storage full (a big fleet's checkpoint) or disabled.
@@ -65,7 +83,7 @@ export function saveSession(
   }
   if (!cp) return 'nothing';
   try {
-    storage.setItem(KEY, JSON.stringify(bare));
+    storage.setItem(key, JSON.stringify(bare));
     return text === null ? 'without checkpoint: too big' : 'without checkpoint: full';
   } catch {
     return 'nothing'; // the run goes on; nothing else to do
@@ -73,10 +91,10 @@ export function saveSession(
 }
 
 /** The saved session, or null if none or unreadable (a bad saved run is dropped, texts kept). */
-export function loadSession(storage: Storage): SavedSession | null {
+export function loadSession(storage: Storage, key = LEGACY_SESSION_KEY): SavedSession | null {
   let raw: unknown;
   try {
-    const text = storage.getItem(KEY);
+    const text = storage.getItem(key);
     if (!text) return null;
     raw = JSON.parse(text);
   } catch {
@@ -89,6 +107,11 @@ export function loadSession(storage: Storage): SavedSession | null {
     for (const [k, v] of Object.entries(r.texts)) if (typeof v === 'string') texts[k] = v;
   const out: SavedSession = { texts };
   if (typeof r.timeScale === 'number') out.timeScale = r.timeScale;
+  if (typeof r.savedAtMs === 'number') out.savedAtMs = r.savedAtMs;
+  if (typeof r.movedTo === 'string') out.movedTo = r.movedTo;
+  const a = r.about;
+  if (a && typeof a.tS === 'number' && typeof a.ships === 'number')
+    out.about = { tS: a.tS, ships: a.ships, ...(typeof a.name === 'string' ? { name: a.name } : {}) };
   const p = r.stored;
   if (p && typeof p.key === 'string' && typeof p.stepCount === 'number' && p.stepCount >= 0) {
     const tail = parseRunTail(p.tail);
@@ -110,7 +133,7 @@ export function loadSession(storage: Storage): SavedSession | null {
 }
 
 /** Forgets the saved run (its pointer too: the IndexedDB record is then no one's, and cleared later). */
-export function clearSavedRun(storage: Storage): void {
-  const s = loadSession(storage);
-  if (s) saveSession(storage, { texts: s.texts, timeScale: s.timeScale });
+export function clearSavedRun(storage: Storage, key: string): void {
+  const s = loadSession(storage, key);
+  if (s) saveSession(storage, { texts: s.texts, timeScale: s.timeScale }, MAX_SESSION_CHECKPOINT_CHARS, key);
 }

@@ -11,7 +11,8 @@ import type { Scenario } from '../../io/scenario';
 import type { World } from '../../sim/world/world';
 import { SessionCheckpoints, type RunCheckpoint } from './runRestore';
 import type { RunStore } from './runStore';
-import { saveSession, type StoredRunPointer } from './session';
+import { MAX_SESSION_CHECKPOINT_CHARS, saveSession, type StoredRunPointer } from './session';
+import { pointedKeys } from './tabSessions';
 import { runTail } from './runTail';
 
 /** What the saver reads from the page's run (the controller). */
@@ -27,8 +28,10 @@ export interface SessionSaverDeps {
   readonly storage: Storage;
   /** Resolves to the store, or rejects saying why IndexedDB cannot be used. */
   readonly store: Promise<RunStore>;
-  /** This page session's record key. */
+  /** This page session's record key (IndexedDB). */
   readonly key: string;
+  /** This tab's session key in localStorage (tabSessions.ts). */
+  readonly localKey: string;
   notify(message: string, kind: 'info' | 'error'): void;
   now?(): number;
 }
@@ -47,6 +50,8 @@ export interface SaveStats {
   readonly writtenStepCount: number | null;
   /** Why IndexedDB is not used, or null. */
   readonly fallbackWhy: string | null;
+  /** This tab's session key in localStorage. */
+  readonly localKey: string;
 }
 
 export class SessionSaver {
@@ -81,14 +86,13 @@ export class SessionSaver {
   /** Saves now; `leaving`: the page is being hidden or closed (take a fresh checkpoint if cheap). */
   save(texts: Record<string, string>, timeScale: number | undefined, run: SessionRun, leaving = false): void {
     this.lastArgs = [texts, timeScale, run];
-    const storage = this.deps.storage;
     if (this.why !== null) return this.saveLocal(texts, timeScale, run, leaving);
     const world = run.world;
     if (!world) {
       this.pointer = null;
       this.lastPut = null;
       this.checkpoints.forSave(null, () => null, this.now());
-      saveSession(storage, { texts, timeScale });
+      this.write({ texts, timeScale });
       return;
     }
     const t0 = this.now();
@@ -103,7 +107,15 @@ export class SessionSaver {
     const p = this.pointer;
     const fromStep = this.completedStep ?? this.firstPutStep ?? Infinity;
     const stored = p && world.stepCount >= fromStep ? { ...p, tail: runTail(world, fromStep) } : p;
-    saveSession(storage, { texts, timeScale, ...(stored ? { stored } : {}) });
+    const ownName = (cp ?? this.lastPut)?.scenario.ships[0]?.name;
+    const about = stored
+      ? { tS: world.tS, ships: world.shipCount, ...(ownName ? { name: ownName } : {}) }
+      : undefined;
+    this.write({ texts, timeScale, ...(stored ? { stored, about } : {}) });
+  }
+
+  private write(s: Parameters<typeof saveSession>[1]): ReturnType<typeof saveSession> {
+    return saveSession(this.deps.storage, s, MAX_SESSION_CHECKPOINT_CHARS, this.deps.localKey);
   }
 
   private put(store: RunStore, cp: RunCheckpoint): void {
@@ -123,8 +135,10 @@ export class SessionSaver {
         if (id === this.scenarioId) this.completedStep = cp.stepCount;
         if (this.cleaned) return;
         this.cleaned = true;
-        // Earlier page sessions' runs: no pointer names them any more.
-        store.deleteAllBut(this.deps.key).catch(() => {});
+        // Earlier page sessions' runs that no tab's session names any more (other tabs' are kept).
+        const keep = pointedKeys(this.deps.storage);
+        keep.add(this.deps.key);
+        store.deleteAllBut(keep).catch(() => {});
       },
       (e: unknown) => {
         this.storedScenario = null;
@@ -152,7 +166,7 @@ export class SessionSaver {
     const rec = run.recorded();
     const t0 = this.now();
     const cp = this.checkpoints.forSave(rec ? run.world : null, () => run.checkpoint(), t0, leaving);
-    const result = saveSession(this.deps.storage, {
+    const result = this.write({
       texts,
       run: rec ? { ...rec, ...(cp ? { checkpoint: cp } : {}) } : undefined,
       timeScale,
@@ -183,6 +197,7 @@ export class SessionSaver {
       written: this.written,
       writtenStepCount: this.writtenStepCount,
       fallbackWhy: this.why,
+      localKey: this.deps.localKey,
     };
   }
 }

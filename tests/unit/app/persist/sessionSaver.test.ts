@@ -57,6 +57,7 @@ describe('SessionSaver', () => {
     const notices: string[] = [];
     const saver = new SessionSaver({
       storage,
+      localKey: 'mts.session.v1',
       store: Promise.resolve(m.store),
       key: 'page-1',
       notify: (s) => notices.push(s),
@@ -96,6 +97,7 @@ describe('SessionSaver', () => {
     const notices: string[] = [];
     const saver = new SessionSaver({
       storage,
+      localKey: 'mts.session.v1',
       store: Promise.reject(new Error('IndexedDB is not available in this browser')),
       key: 'page-1',
       notify: (s) => notices.push(s),
@@ -123,6 +125,7 @@ describe('SessionSaver', () => {
     const notices: string[] = [];
     const saver = new SessionSaver({
       storage,
+      localKey: 'mts.session.v1',
       store: Promise.resolve(m.store),
       key: 'page-1',
       notify: (s) => notices.push(s),
@@ -154,6 +157,7 @@ describe('SessionSaver', () => {
     let now = 0;
     const saver = new SessionSaver({
       storage,
+      localKey: 'mts.session.v1',
       store: Promise.resolve(m.store),
       key: 'page-1',
       notify: () => {},
