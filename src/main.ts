@@ -31,6 +31,7 @@ import { mountPageMap } from './page/pageMap';
 import type { PageParts } from './page/pageParts';
 import { openPageSession } from './page/pageSession';
 import { openThisTab, tabStorage } from './app/persist/tabSessions';
+import type { KeptForUndo } from './app/persist/sessionSaver';
 import { mountStoredRuns } from './ui/storedRuns';
 import { runKeeper } from './page/runKeeper';
 import { controllerViews, subscribeRunViews, type RunViewParts } from './page/runViews';
@@ -75,7 +76,7 @@ const parts: PageParts = {
   map: () => map.view(),
   traffic: () => traffic,
   lateLand: () => lateLand,
-  keepForUndo: (what) => keepForUndo(what),
+  keepForUndo: (what) => keeper.keep(what),
   invalidInputsMessage: () => {
     const p = form.problem();
     return p ? `Correct the marked fields first: ${p}` : INVALID_INPUTS_MESSAGE;
@@ -91,7 +92,8 @@ const map = mountPageMap({
 });
 const side = mountSideColumn($('readouts'), parts, () => loadedScenario, localStorage);
 const undo = mountUndoBar(notices.errorBanner);
-const keepForUndo = runKeeper({ ...parts, storage: localStorage, sessionKey: tab.localKey, undo });
+const keptChanged = (k: KeptForUndo | null) => session.setKept(k);
+const keeper = runKeeper({ ...parts, storage: localStorage, sessionKey: tab.localKey, undo, keptChanged });
 
 const loadFile = scenarioLoader({ ...parts, setLoaded: (s) => (loadedScenario = s) });
 const toolbar = mountToolbar($('toolbar'), {
@@ -100,7 +102,7 @@ const toolbar = mountToolbar($('toolbar'), {
     if (controller.start(form.values())) lateLand.hideUndo();
   },
   pauseResume: () => controller.togglePause(),
-  reset: () => keepForUndo('Reset'),
+  reset: () => keeper.keep('Reset'),
   timeScale: (s) => controller.setTimeScale(s),
   follow: (on) => controller.setFollow(on),
   ...toolbarActions(parts),
@@ -116,7 +118,7 @@ const lateLand = new LateLand({
   loaded: () => loadedScenario,
   setLoaded: (s) => (loadedScenario = s),
   startsOnLand: (ships) => traffic.startsOnLand(ships),
-  hideUndoBar: () => undo.hide(),
+  hideUndoBar: () => keeper.hide(),
   formRestored: () => {
     refreshToolbar();
     side.environment.formChanged(form.model());
@@ -153,7 +155,7 @@ mountSettingsPanel($('settings'), {
 
 // What a reload would otherwise lose: the inputs at once, the run once the map is shown.
 const storedRuns = mountStoredRuns(notices.errorBanner);
-const session = openPageSession({ ...parts, storage: localStorage, tab, storedRuns });
+const session = openPageSession({ ...parts, storage: localStorage, tab, storedRuns, keeper });
 refreshToolbar();
 // The Controls panel and the keyboard start from the command the form shows, not from 0.
 const formCommandDeg = form.value('rudderCommandDeg');

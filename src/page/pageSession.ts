@@ -12,8 +12,9 @@ import type { StoredRunsList } from '../ui/storedRuns';
 import { restoreRun, type RestoreInfo } from '../app/persist/runRestore';
 import { runToRestore } from '../app/persist/runTail';
 import { openRunStore } from '../app/persist/runStore';
-import { SessionSaver, newSessionKey, type SaveStats } from '../app/persist/sessionSaver';
+import { SessionSaver, newSessionKey, type KeptForUndo, type SaveStats } from '../app/persist/sessionSaver';
 import type { PageParts } from './pageParts';
+import type { RunKeeper } from './runKeeper';
 
 export type PageSessionDeps = Pick<
   PageParts,
@@ -24,6 +25,8 @@ export type PageSessionDeps = Pick<
   readonly tab: ThisTab;
   /** Where a fresh tab lists the other tabs' runs. */
   readonly storedRuns: StoredRunsList;
+  /** Offers again, on the Undo bar, the run that was kept one Undo away before the reload. */
+  readonly keeper: Pick<RunKeeper, 'offerRestored'>;
 };
 
 export interface PageSession {
@@ -35,6 +38,8 @@ export interface PageSession {
   restoreInfo(): RestoreInfo | null;
   /** What the last save did. */
   saveStats(): SaveStats;
+  /** The run kept one Undo away changed (null: none): saved with the session. */
+  setKept(k: KeptForUndo | null): void;
 }
 
 /** 'Run of "Own ship" at t = 120.0 s, 2 ship(s), saved 22/12/2026, 11:02' */
@@ -142,9 +147,26 @@ export function openPageSession(d: PageSessionDeps): PageSession {
     if (!restoring) d.storedRuns.hide();
   });
 
+  /** The run kept one Undo away before the reload, read back (its checkpoint, if stored). */
+  const keptRead = (async (): Promise<KeptForUndo | null> => {
+    const k = saved?.kept;
+    if (!k) return null;
+    if (k.run) return { what: k.what, recorded: k.run };
+    if (!k.key) return null;
+    const cp = await (await runStore).get(k.key);
+    return { what: k.what, recorded: runToRestore(cp, undefined), checkpoint: cp };
+  })();
+  keptRead.catch(() => {});
+
   const restore = async (mapShown: Promise<void>) => {
     try {
       await mapShown;
+      const kept = await keptRead.catch((e: Error) => {
+        d.notify(`The run kept one Undo away could not be read back (${e.message}).`, 'error');
+        return null;
+      });
+      // offered before the run is restored, as it was before the reload (Undo then replaces it)
+      if (kept) d.keeper.offerRestored(kept);
       if (await restoreFrom(saved, storedRead))
         d.notify(
           `Restored your run at t = ${controller.currentSnapshot?.tS.toFixed(1)} s. Press Resume to go on.${info?.note ?? ''}`,
@@ -164,6 +186,7 @@ export function openPageSession(d: PageSessionDeps): PageSession {
     restoreRun: restore,
     restoreInfo: () => info,
     saveStats: () => saver.stats(),
+    setKept: (k) => saver.setKept(k),
     startSaving: () => {
       window.setInterval(persist, 2000);
       // IndexedDB writes finish later: write on hidden (the last moment a write reliably completes,

@@ -41,6 +41,20 @@ export interface SavedSession {
   about?: RunAbout;
   /** Set when a fresh tab resumed this run: it is not offered again (tabSessions.ts). */
   movedTo?: string;
+  /** The run kept one Undo away (Reset, a load over a run…), offered again after a reload. */
+  kept?: KeptPointer;
+}
+
+/**
+ * The run kept one Undo away: its checkpoint in IndexedDB under `key` (written when it was
+ * kept), or — localStorage alone — its recorded run (replayed from t = 0, exact too).
+ */
+export interface KeptPointer {
+  /** What kept it ("Reset", "Load scenario"…), as the Undo bar says. */
+  readonly what: string;
+  readonly stepCount: number;
+  readonly key?: string;
+  readonly run?: { scenario: Scenario; stepCount: number };
 }
 
 /** A stored run in a few words: how far it ran, how many ships, its first ship's name. */
@@ -117,6 +131,8 @@ export function loadSession(storage: Storage, key = LEGACY_SESSION_KEY): SavedSe
     const tail = parseRunTail(p.tail);
     out.stored = { key: p.key, stepCount: Math.floor(p.stepCount), ...(tail ? { tail } : {}) };
   }
+  const kept = parseKept(r.kept);
+  if (kept) out.kept = kept;
   if (r.run && typeof r.run.stepCount === 'number' && r.run.stepCount >= 0) {
     try {
       const checkpoint = parseRunCheckpoint(r.run.checkpoint);
@@ -132,8 +148,32 @@ export function loadSession(storage: Storage, key = LEGACY_SESSION_KEY): SavedSe
   return out;
 }
 
+function parseKept(raw: unknown): KeptPointer | null {
+  if (typeof raw !== 'object' || raw === null) return null;
+  const k = raw as Partial<Record<keyof KeptPointer, unknown>>;
+  if (typeof k.what !== 'string' || typeof k.stepCount !== 'number' || !(k.stepCount > 0)) return null;
+  if (typeof k.key === 'string') return { what: k.what, stepCount: k.stepCount, key: k.key };
+  const run = k.run as { scenario?: unknown; stepCount?: unknown } | undefined;
+  if (!run || typeof run.stepCount !== 'number') return null;
+  try {
+    return {
+      what: k.what,
+      stepCount: k.stepCount,
+      run: { scenario: validateScenario(run.scenario), stepCount: run.stepCount },
+    };
+  } catch {
+    return null; // from an older, incompatible build
+  }
+}
+
 /** Forgets the saved run (its pointer too: the IndexedDB record is then no one's, and cleared later). */
 export function clearSavedRun(storage: Storage, key: string): void {
   const s = loadSession(storage, key);
-  if (s) saveSession(storage, { texts: s.texts, timeScale: s.timeScale }, MAX_SESSION_CHECKPOINT_CHARS, key);
+  if (s)
+    saveSession(
+      storage,
+      { texts: s.texts, timeScale: s.timeScale, ...(s.kept ? { kept: s.kept } : {}) },
+      MAX_SESSION_CHECKPOINT_CHARS,
+      key,
+    );
 }

@@ -11,7 +11,12 @@ import type { Scenario } from '../../io/scenario';
 import type { World } from '../../sim/world/world';
 import { SessionCheckpoints, type RunCheckpoint } from './runRestore';
 import type { RunStore } from './runStore';
-import { MAX_SESSION_CHECKPOINT_CHARS, saveSession, type StoredRunPointer } from './session';
+import {
+  MAX_SESSION_CHECKPOINT_CHARS,
+  saveSession,
+  type KeptPointer,
+  type StoredRunPointer,
+} from './session';
 import { pointedKeys } from './tabSessions';
 import { runTail } from './runTail';
 
@@ -36,6 +41,14 @@ export interface SessionSaverDeps {
   now?(): number;
 }
 
+/** The run kept one Undo away, as the page has it (page/runKeeper.ts). */
+export interface KeptForUndo {
+  readonly what: string;
+  /** The run as recorded up to where it was kept. */
+  readonly recorded: { scenario: Scenario; stepCount: number };
+  readonly checkpoint?: RunCheckpoint;
+}
+
 /** What the last save did (for the e2e tests and the bench). */
 export interface SaveStats {
   /** Where the run went: IndexedDB, localStorage, or not yet (the store is still opening). */
@@ -52,6 +65,8 @@ export interface SaveStats {
   readonly fallbackWhy: string | null;
   /** This tab's session key in localStorage. */
   readonly localKey: string;
+  /** Runs kept one Undo away written to IndexedDB so far (completed). */
+  readonly keptWritten: number;
 }
 
 export class SessionSaver {
@@ -74,6 +89,9 @@ export class SessionSaver {
   /** The step of this run's first checkpoint put in the store (what it holds before any is written). */
   private firstPutStep: number | null = null;
   private readonly now: () => number;
+  /** The kept run's pointer, written with every save (null: none kept). */
+  private kept: KeptPointer | null = null;
+  private keptWritten = 0;
 
   constructor(private readonly deps: SessionSaverDeps) {
     this.now = deps.now ?? (() => performance.now());
@@ -115,7 +133,31 @@ export class SessionSaver {
   }
 
   private write(s: Parameters<typeof saveSession>[1]): ReturnType<typeof saveSession> {
-    return saveSession(this.deps.storage, s, MAX_SESSION_CHECKPOINT_CHARS, this.deps.localKey);
+    const all = this.kept ? { ...s, kept: this.kept } : s;
+    return saveSession(this.deps.storage, all, MAX_SESSION_CHECKPOINT_CHARS, this.deps.localKey);
+  }
+
+  /**
+   * The run kept one Undo away (null: none now — brought back, or no longer on offer): kept across
+   * a reload too. Its checkpoint goes to the store under a key of its own (the run going next
+   * writes this page's key); without the store, its recorded run goes in localStorage.
+   */
+  setKept(k: KeptForUndo | null): void {
+    const keptKey = `${this.deps.key}.kept`;
+    if (!k) this.kept = null;
+    else if (this.store && this.why === null && k.checkpoint) {
+      const cp = k.checkpoint;
+      this.kept = { what: k.what, stepCount: k.recorded.stepCount, key: keptKey };
+      const pointer = this.kept;
+      this.store.put(keptKey, cp, 0, true).then(
+        () => this.keptWritten++,
+        () => {
+          // not written (storage full…): a reload cannot offer it; the pointer would name nothing
+          if (this.kept === pointer) this.kept = null;
+        },
+      );
+    } else this.kept = { what: k.what, stepCount: k.recorded.stepCount, run: k.recorded };
+    if (this.lastArgs) this.save(...this.lastArgs);
   }
 
   private put(store: RunStore, cp: RunCheckpoint): void {
@@ -138,6 +180,7 @@ export class SessionSaver {
         // Earlier page sessions' runs that no tab's session names any more (other tabs' are kept).
         const keep = pointedKeys(this.deps.storage);
         keep.add(this.deps.key);
+        if (this.kept?.key) keep.add(this.kept.key);
         store.deleteAllBut(keep).catch(() => {});
       },
       (e: unknown) => {
@@ -198,6 +241,7 @@ export class SessionSaver {
       writtenStepCount: this.writtenStepCount,
       fallbackWhy: this.why,
       localKey: this.deps.localKey,
+      keptWritten: this.keptWritten,
     };
   }
 }

@@ -72,8 +72,8 @@ export function sessionKeys(storage: Storage): string[] {
 export function pointedKeys(storage: Storage): Set<string> {
   const keys = new Set<string>();
   for (const k of sessionKeys(storage)) {
-    const key = loadSession(storage, k)?.stored?.key;
-    if (key) keys.add(key);
+    const s = loadSession(storage, k);
+    for (const key of [s?.stored?.key, s?.kept?.key]) if (key) keys.add(key);
   }
   return keys;
 }

@@ -1,5 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { LEGACY_SESSION_KEY, saveSession, type SavedSession } from '../../../../src/app/persist/session';
+import {
+  LEGACY_SESSION_KEY,
+  loadSession,
+  saveSession,
+  type SavedSession,
+} from '../../../../src/app/persist/session';
 import { markResumed, openThisTab, pointedKeys } from '../../../../src/app/persist/tabSessions';
 import { memoryStorage } from '../../helpers';
 
@@ -63,5 +68,13 @@ describe('one session per tab', () => {
     openThisTab(memoryStorage(), storage, 2 * 24 * 3600 * 1000);
     expect(storage.getItem('mts.session.v1.tab.idle')).toBeNull();
     expect(storage.getItem('mts.session.v1.tab.run')).not.toBeNull();
+  });
+
+  it('the run kept one Undo away is read back with its session, and its record is kept by the clean-up', () => {
+    const storage = memoryStorage();
+    const kept = { what: 'Reset', stepCount: 80, key: 'idb-a.kept' };
+    save(storage, 'mts.session.v1.tab.a', { texts: {}, kept }, 1);
+    expect(loadSession(storage, 'mts.session.v1.tab.a')?.kept).toEqual(kept);
+    expect(pointedKeys(storage)).toEqual(new Set(['idb-a.kept']));
   });
 });
