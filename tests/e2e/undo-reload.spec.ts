@@ -62,9 +62,7 @@ test('Reset, then a reload: the kept run is offered again and Undo brings it bac
   await expect(undoBar(page)).toBeHidden();
 });
 
-test('a file loaded over a run, then a reload: the run it replaced is one Undo away', async ({
-  page,
-}) => {
+test('a file loaded over a run, then a reload: the run it replaced is one Undo away', async ({ page }) => {
   test.setTimeout(90_000);
   await openApp(page);
   const before = await runPaused(page);
