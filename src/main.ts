@@ -128,7 +128,8 @@ const lateLand = new LateLand({
 });
 
 // A share link's scenario goes through the same loader as a file.
-mountPageShareLink(boxAfter($('toolbar')), { ...parts, mapReady: () => map.ready(), loadFile });
+const restoredInputs = () => !!(tab.saved ?? tab.texts);
+const shareLink = mountPageShareLink(boxAfter($('toolbar')), { ...parts, loadFile, restoredInputs });
 
 fleet.onRemove((i) => controller.queue.remove(i));
 form.onChange((id) => {
@@ -162,8 +163,8 @@ const formCommandDeg = form.value('rudderCommandDeg');
 if (formCommandDeg !== null) controller.setRudderCommandDeg(formCommandDeg, 'form');
 void session
   .restoreRun(map.create(loadMapSettings()))
-  // A run saved before its file's late coastline check came back unchecked: checked now.
-  .then(() => lateLand.checkRestored());
+  // A run saved before its file's late coastline check came back unchecked: checked now; then links.
+  .then(() => (lateLand.checkRestored(), shareLink.openLinks()));
 
 const controls = mountControls($('controls'), controller, steering, localStorage);
 controller.events.on('afterFrame', () => controls.show());

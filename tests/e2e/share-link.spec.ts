@@ -144,3 +144,49 @@ test('a scenario too big for a link is refused with its size and the advice to s
   expect(await state(page)).toBe('idle');
   expect(await page.evaluate(() => window.__mts.snapshot())).toBeNull();
 });
+
+test('a link pasted into a tab already on the page is opened as a link opened anew; a bad one says what is on screen', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  await openApp(page);
+  const value = await encodeShare(CROSSING);
+  // idle: the link's scenario is loaded, and the fragment taken off the address
+  await page.evaluate((v) => (location.hash = `#scenario=${v}`), value);
+  await expect(page.getByText(/Loaded "Crossing/)).toBeVisible();
+  expect(new URL(page.url()).hash).toBe('');
+  // a run going, then a damaged link: the run goes on, and the message says so
+  await page.getByRole('button', { name: 'Start' }).click();
+  await waitForSimTime(page, 1);
+  await page.evaluate(
+    (v) => (location.hash = `#scenario=${v}`),
+    value.slice(0, Math.floor(value.length / 2)),
+  );
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText(
+    /This share link could not be opened: it is damaged or cut short \(it does not unpack\)\. Your run at t = \d+\.\d s is shown, as it was; nothing was loaded\./,
+  );
+  await expect(alert).not.toContainText('The default page is shown');
+  expect(await state(page)).toBe('running');
+});
+
+test('a bad link opened over a restored run: the message names the restored run, not the default page', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  await openApp(page);
+  await page.getByRole('button', { name: 'Start' }).click();
+  await waitForSimTime(page, 2);
+  const steps = await page.evaluate(() => window.__mts.snapshot()!.stepCount);
+  await expect
+    .poll(() => page.evaluate(() => window.__mts.sessionSave().writtenStepCount ?? 0), { timeout: 30_000 })
+    .toBeGreaterThanOrEqual(steps);
+  const value = await encodeShare(CROSSING);
+  // the same tab, a new page load (the query differs) with a cut link
+  await page.goto(`/?again=1#scenario=${value.slice(0, 40)}`);
+  await expect(page.locator('#notice')).toContainText('Restored your run at t =', { timeout: 30_000 });
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText(/Your run at t = \d+\.\d s is shown, as it was; nothing was loaded\./);
+  await expect(alert).not.toContainText('The default page is shown');
+  expect(await state(page)).toBe('paused');
+});
