@@ -9,6 +9,7 @@ import { initialCommandDeg, showInForm } from '../app/form/loadedScenario';
 import { ScenarioError, type Scenario } from '../io/scenario';
 import { cliScenarioShips } from '../io/trafficScenario';
 import { PROGRESS_FROM_BYTES, loadScenarioFile, progressText } from '../io/scenarioLoadClient';
+import type { LoadProgress } from '../io/scenarioFileCheck';
 import type { PageParts } from './pageParts';
 
 export type ScenarioLoadDeps = Pick<
@@ -23,7 +24,10 @@ export function scenarioLoader(d: ScenarioLoadDeps): (file: File) => void {
   const { controller, form, notify } = d;
   return (file) => {
     const showProgress = file.size >= PROGRESS_FROM_BYTES;
-    void loadScenarioFile(file, (p) => showProgress && notify(progressText(file.name, p))).then(async (r) => {
+    const progress = (p: LoadProgress) => showProgress && notify(progressText(file.name, p), 'progress');
+    void loadScenarioFile(file, progress).then(async (r) => {
+      // the reading is over: its progress line goes, whatever the result (said below)
+      if (showProgress) notify('', 'progress');
       try {
         if (!r.ok) throw new ScenarioError(r.issues);
         const s = r.scenario;
