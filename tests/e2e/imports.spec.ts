@@ -174,3 +174,20 @@ test('a GPX route becomes the autopilot route and the ship follows it', async ({
   expect(s.ships[0].headingDeg).toBeLessThan(90);
   await page.screenshot({ path: 'test-results/imports-gpx.png' });
 });
+
+test("a GPX file that is not well-formed XML: the browser's error in one clause, not run into its page headings", async ({
+  page,
+}) => {
+  await openApp(page);
+  await importFile(page, 'Import GPX route', {
+    name: 'broken.gpx',
+    mimeType: 'application/gpx+xml',
+    buffer: Buffer.from('<gpx><rte><rtept lat="29" lon="-94"></rte></gpx>'),
+  });
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText(
+    /^broken\.gpx was not imported — \(file\): is not well-formed XML \(.+\)\. The route was not changed\.$/,
+  );
+  await expect(alert).not.toContainText('Below is a rendering');
+  await expect(alert).not.toContainText('This page contains');
+});

@@ -21,13 +21,26 @@ async function readText(file: Blob): Promise<string> {
   }
 }
 
+/**
+ * The browser's XML error alone: Chromium wraps it in two headings ("This page contains the
+ * following errors:" … "Below is a rendering of the page up to the first error.") that the
+ * element's text runs together with it.
+ */
+function xmlErrorText(err: Element): string {
+  const detail = err.getElementsByTagName('div')[0]?.textContent ?? err.textContent ?? '';
+  return detail
+    .replace('This page contains the following errors:', '')
+    .replace(/Below is a rendering of the page up to the first error\.?/, '')
+    .replace(/\s+/g, ' ')
+    .trim()
+    .replace(/[.:;,]$/, '')
+    .slice(0, 160);
+}
+
 export async function readGpxRoute(file: Blob): Promise<GpxRoute> {
   const doc = new DOMParser().parseFromString(await readText(file), 'application/xml');
   const err = doc.getElementsByTagName('parsererror')[0];
-  if (err)
-    throw new Error(
-      `(file): is not well-formed XML (${(err.textContent ?? '').trim().split('\n')[0].slice(0, 160)})`,
-    );
+  if (err) throw new Error(`(file): is not well-formed XML (${xmlErrorText(err)})`);
   return gpxRoute(doc as unknown as XmlDocument);
 }
 
