@@ -2,12 +2,14 @@
  * Checks the schema cannot express field by field, run on a schema-valid scenario: a ship's
  * breadth against its length, each rudder command against the ship's rudder limit, and the
  * Nomoto time constant against the step (a step far above T makes RK4 blow up to NaN); and the
- * run as a whole — the encounter check's cadence, a duration of at least one step — so the page
+ * run as a whole — the encounter check's cadence, a duration of at least one step; a route whose
+ * only waypoint is the start (no leg to follow) — so the page
  * and the CLI take or refuse the same files.
  * Each problem is `path: reason` with the file's own field names.
  */
 import { ASTERN_REFUSED, isAsternOrder, isEngineOrder } from '../sim/models/engine';
-import { knToMps } from '../units/units';
+import { EARTH_RADIUS_M, distanceRad } from '../geo/spherical';
+import { degToRad, knToMps } from '../units/units';
 import { EncounterMonitor } from '../sim/traffic/encounters';
 import { ParameterError } from '../sim/validation';
 import { MAX_BREADTH_TO_LENGTH } from './scenarioLimits';
@@ -17,6 +19,9 @@ import type { Scenario } from './scenarioSchema';
 const MIN_T_PER_DT = 1;
 
 const g = (x: number) => Number(x.toPrecision(3));
+
+/** A waypoint closer than this to the ship's start is at the start (no leg to it). */
+const AT_START_M = 1;
 
 /** The run's rules: the encounter check's cadence, the duration. */
 function runIssues(s: Scenario): string[] {
@@ -55,6 +60,19 @@ export function crossFieldIssues(s: Scenario): string[] {
         if (isEngineOrder(c.order) && isAsternOrder(c.order))
           out.push(`${at}.engineCommands[${j}].order: ${ASTERN_REFUSED} (got ${c.order})`);
       });
+    const pilot = ship.autopilot;
+    if (pilot?.mode === 'route' && pilot.waypoints.length === 1) {
+      // A leg from the start to itself has no course: the ship would be steered to an arbitrary one.
+      const [w] = pilot.waypoints;
+      const st = ship.start;
+      const d =
+        EARTH_RADIUS_M *
+        distanceRad(degToRad(st.latDeg), degToRad(st.lngDeg), degToRad(w.latDeg), degToRad(w.lngDeg));
+      if (d < AT_START_M)
+        out.push(
+          `${at}.autopilot.waypoints[0]: is the ship's start, so the route has no leg to follow: give a waypoint away from the start, or { "mode": "heading", "headingDeg": … } to hold a course (got ${w.latDeg}, ${w.lngDeg})`,
+        );
+    }
     if (ship.model.type === 'nomoto') {
       const T = (ship.model.tPrime * ship.lengthM) / knToMps(ship.speedKn);
       if (T < MIN_T_PER_DT * s.dtS) {

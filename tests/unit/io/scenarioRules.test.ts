@@ -37,6 +37,24 @@ describe('scenario rules: no absurd ship, no endless or unstable run', () => {
     ).toEqual([]);
   });
 
+  it("a route whose only waypoint is the ship's start is refused (no leg to follow); one away from it is taken", () => {
+    const start = example.ships[0].start;
+    const route = (waypoints: unknown[]) => withShip({ autopilot: { mode: 'route', waypoints } });
+    expect(issuesOf(route([{ latDeg: start.latDeg, lngDeg: start.lngDeg }]))).toEqual([
+      `ships[0].autopilot.waypoints[0]: is the ship's start, so the route has no leg to follow: give a waypoint away from the start, or { "mode": "heading", "headingDeg": … } to hold a course (got ${start.latDeg}, ${start.lngDeg})`,
+    ]);
+    expect(issuesOf(route([{ latDeg: start.latDeg + 0.01, lngDeg: start.lngDeg }]))).toEqual([]);
+    // the start as the first of several waypoints: the next leg gives the course
+    expect(
+      issuesOf(
+        route([
+          { latDeg: start.latDeg, lngDeg: start.lngDeg },
+          { latDeg: start.latDeg + 0.01, lngDeg: start.lngDeg },
+        ]),
+      ),
+    ).toEqual([]);
+  });
+
   it('dtS, heading, names and rudder commands have sane bounds', () => {
     expect(issuesOf(withTop({ dtS: 1e-9 }))).toEqual([
       'dtS: must be ≥ 0.001 s (a finer step only costs time) (got 1e-9)',
