@@ -3,7 +3,7 @@
 // (Playwright in real Chromium). Each static check counts as one test; the runners' JSON reports
 // give their counts. A missing Chromium is found or installed first (scripts/find-chromium.mjs).
 // Ends with the one plain line CI reads: "N passed, N failed, N skipped".
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, rmSync, existsSync } from 'node:fs';
 import { ChromiumError, ensureChromium, systemSys } from './find-chromium.mjs';
 
@@ -22,18 +22,48 @@ const results = { passed: 0, failed: 0, skipped: 0 };
 const failures = [];
 mkdirSync('test-results', { recursive: true });
 
-function run(label, cmd, args) {
+const started = Date.now();
+const phases = [];
+const seconds = (ms) => `${(ms / 1000).toFixed(0)} s`;
+
+function run(label, cmd, args, env = {}) {
   console.log(`\n=== ${label}: ${cmd} ${args.join(' ')}`);
-  const r = spawnSync(cmd, args, { stdio: 'inherit', env: process.env });
+  const t0 = Date.now();
+  const r = spawnSync(cmd, args, { stdio: 'inherit', env: { ...process.env, ...env } });
+  phases.push([label, Date.now() - t0]);
   return r.status === 0;
 }
 
-function check(label, cmd, args) {
-  if (run(label, cmd, args)) results.passed++;
+function count(label, ok) {
+  if (ok) results.passed++;
   else {
     results.failed++;
     failures.push(label);
   }
+}
+
+/** Starts `cmd` with its output kept; resolves when it ends, with whether it passed and what it printed. */
+function startQuiet(cmd, args) {
+  return new Promise((done) => {
+    const child = spawn(cmd, args, { env: process.env });
+    let out = '';
+    child.stdout.on('data', (d) => (out += d));
+    child.stderr.on('data', (d) => (out += d));
+    child.on('close', (code) => done({ ok: code === 0, out }));
+  });
+}
+
+/** Runs the static checks side by side (each one test), printing each one's output whole when it ends. */
+async function staticChecks(checks) {
+  const t0 = Date.now();
+  const outcomes = await Promise.all(
+    checks.map(([label, cmd, args]) => startQuiet(cmd, args).then((r) => ({ label, cmd, args, ...r }))),
+  );
+  for (const o of outcomes) {
+    console.log(`\n=== ${o.label}: ${o.cmd} ${o.args.join(' ')}\n${o.out.trimEnd()}`);
+    count(o.label, o.ok);
+  }
+  phases.push(['static checks (side by side)', Date.now() - t0]);
 }
 
 function readJson(path) {
@@ -44,10 +74,15 @@ function readJson(path) {
   }
 }
 
-check('typecheck', 'npx', ['tsc', '-p', 'tsconfig.json', '--noEmit']);
-check('typecheck (pure sim/geo, no DOM lib)', 'npx', ['tsc', '-p', 'tsconfig.pure.json', '--noEmit']);
-check('lint', 'npx', ['eslint', '.']);
-check('format', 'npx', ['prettier', '--check', '.']);
+// signalk-server's first-run install (disk and network, little CPU) goes on beside the checks below.
+const signalKInstall = startQuiet('node', ['scripts/test-signalk.mjs', '--install-only']);
+
+await staticChecks([
+  ['typecheck', 'npx', ['tsc', '-p', 'tsconfig.json', '--noEmit']],
+  ['typecheck (pure sim/geo, no DOM lib)', 'npx', ['tsc', '-p', 'tsconfig.pure.json', '--noEmit']],
+  ['lint', 'npx', ['eslint', '.']],
+  ['format', 'npx', ['prettier', '--check', '.']],
+]);
 
 // Unit tests
 const vitestJson = 'test-results/vitest.json';
@@ -73,27 +108,50 @@ if (v) {
   failures.push('vitest (no report)');
 }
 
-// End-to-end tests
-const pwJson = 'test-results/playwright.json';
-rmSync(pwJson, { force: true });
-const e2eOk = run('end-to-end tests (Playwright, Chromium)', 'npx', ['playwright', 'test']);
-const p = existsSync(pwJson) ? readJson(pwJson) : null;
-if (p && p.stats) {
-  results.passed += p.stats.expected ?? 0;
-  results.failed += (p.stats.unexpected ?? 0) + (p.stats.flaky ?? 0);
-  results.skipped += p.stats.skipped ?? 0;
-  if (!e2eOk && (p.stats.unexpected ?? 0) === 0) {
+// End-to-end tests: every test but the timed ones on two workers, then the timed ones alone (their
+// wall-clock bounds hold on a machine no second browser shares), each run with its own JSON report.
+function playwright(label, project, json, env = {}) {
+  rmSync(json, { force: true });
+  const ok = run(label, 'npx', ['playwright', 'test', `--project=${project}`], {
+    MTS_E2E_JSON: json,
+    ...env,
+  });
+  const p = existsSync(json) ? readJson(json) : null;
+  if (p && p.stats) {
+    results.passed += p.stats.expected ?? 0;
+    results.failed += (p.stats.unexpected ?? 0) + (p.stats.flaky ?? 0);
+    results.skipped += p.stats.skipped ?? 0;
+    if (!ok && (p.stats.unexpected ?? 0) === 0) {
+      results.failed++;
+      failures.push(`${label} (run error)`);
+    }
+  } else {
     results.failed++;
-    failures.push('playwright (run error)');
+    failures.push(`${label} (no report)`);
   }
-} else {
-  results.failed++;
-  failures.push('playwright (no report)');
 }
+playwright('end-to-end tests (Playwright, Chromium)', 'e2e', 'test-results/playwright.json');
+// The app the first run built is served again as it is.
+playwright(
+  'timed end-to-end tests (Playwright, one at a time)',
+  'timed',
+  'test-results/playwright-timed.json',
+  {
+    MTS_E2E_BUILT: '1',
+  },
+);
 
 // A real Signal K server reading the NMEA bridge (installs signalk-server in its own folder when missing).
-check('Signal K integration (real signalk-server via the NMEA bridge)', 'node', ['scripts/test-signalk.mjs']);
+const signalK = 'Signal K integration (real signalk-server via the NMEA bridge)';
+const install = await signalKInstall;
+if (install.out.trim())
+  console.log(`\n=== signalk-server install (run beside the checks above)\n${install.out.trimEnd()}`);
+// A failed install is said by the test's own run, which tries the install once more.
+count(signalK, run(signalK, 'node', ['scripts/test-signalk.mjs']));
 
+console.log('\nWall time by phase:');
+for (const [label, ms] of phases) console.log(`  ${seconds(ms).padStart(6)}  ${label}`);
+console.log(`  ${seconds(Date.now() - started).padStart(6)}  npm test in all`);
 if (failures.length) console.log(`\nFailed: ${failures.join(', ')}`);
 console.log(`\n${results.passed} passed, ${results.failed} failed, ${results.skipped} skipped`);
 process.exit(results.failed > 0 ? 1 : 0);

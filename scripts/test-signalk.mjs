@@ -2,7 +2,8 @@
 // Integration test against a real Signal K server (tests/integration/signalk/signalk.test.ts).
 // signalk-server (~270 MB) is installed only for this test, in its own folder with its own
 // lockfile, and only when missing: `npm ci` there. Bounded: install ≤ 5 min, test ≤ 3 min.
-// Exit code 0 when the test passed. scripts/test-all.mjs runs it as one check.
+// Exit code 0 when the test passed. scripts/test-all.mjs runs it as one check, and runs it with
+// --install-only first, beside the other checks, so the install does not hold up the suite.
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 
@@ -23,6 +24,8 @@ if (!existsSync(`${dir}/node_modules/signalk-server/bin/signalk-server`)) {
     process.exit(1);
   }
 }
+
+if (process.argv[2] === '--install-only') process.exit(0);
 
 const r = spawnSync(
   'npx',

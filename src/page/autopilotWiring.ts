@@ -3,7 +3,6 @@
  * shown as WP1, WP2, … and kept on show across Start and Reset), off.
  */
 import type { Controller } from '../app/run/controller';
-import { pilotRouteDeg } from '../app/persist/runRestore';
 import type { MapAnnotation, MapView } from '../map/mapView';
 import { mountAutopilotPanel, type AutopilotPanel } from '../ui/autopilotPanel';
 
@@ -39,8 +38,7 @@ export function mountPageAutopilot(
     panel,
     routeAnnotations: () => annotations,
     showRestoredRoute: () => {
-      const w = controller.currentWorld;
-      const route = w && controller.autopilotStatus()?.mode === 'route' ? pilotRouteDeg(w, 0) : null;
+      const route = controller.autopilotRouteDeg();
       if (route) panel.setRoute(route);
     },
   };

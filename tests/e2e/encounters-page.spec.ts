@@ -9,7 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { expect, test } from '@playwright/test';
-import { field, openApp, snapshot } from './page-helpers';
+import { fastForward, field, openApp, snapshot } from './page-helpers';
 import { setView, toPixel, waitForLand } from './map-helpers';
 import { holdCoastline, landState } from './support/coastline';
 import { loadScenario, writeScenario } from './support/scenarioFile';
@@ -26,12 +26,12 @@ const ship = (name: string, latDeg: number, lngDeg: number, headingDeg: number, 
   rudderCommands: [],
 });
 
-/** Own ship ~2 km west of Zandvoort beach (≈ 4.53°E) heading east; a traffic ship at sea, heading west. */
+/** Own ship ~1 km west of Zandvoort beach (≈ 4.527°E) heading east; a traffic ship at sea, heading west. */
 const TO_THE_BEACH = {
   version: 1,
   name: 'Onto the beach at Zandvoort',
   dtS: 0.05,
-  ships: [ship('Beacher', 52.37, 4.5, 90), ship('Offing', 52.3, 4.3, 270, 'traffic')],
+  ships: [ship('Beacher', 52.37, 4.515, 90), ship('Offing', 52.3, 4.3, 270, 'traffic')],
 };
 
 /** The CLI's grounding events of `scenario` (t_s, ship) over `durationS`. */
@@ -81,7 +81,10 @@ test('a ship sailing onto the coast grounds on the page when the CLI says, and P
   // the coastline index is built in the worker, off the main thread
   await expect.poll(() => landState(page), { timeout: 60_000 }).toBe('ready');
   await page.getByRole('button', { name: 'Start' }).click();
-  await page.getByLabel('Time acceleration').selectOption('10');
+  // ×10 over the last 40 s before the CLI's grounding: the page's event time is a frame's.
+  const early = await fastForward(page, cliT - 40);
+  expect(early.tS).toBeLessThan(cliT);
+  await expect(alarms.getByRole('listitem').filter({ hasText: 'Grounding' })).toHaveCount(0);
 
   const item = alarms.getByRole('listitem').filter({ hasText: 'Grounding' });
   await expect(item).toHaveCount(1, { timeout: 100_000 });
@@ -168,9 +171,11 @@ test("the file's encounters thresholds are the page's: tcpaAlarmS 300 raises the
   await loadScenario(page, file, 'short-tcpa.json');
   await expect(page.locator('#notice')).toContainText('2 ship(s)');
   await page.getByRole('button', { name: 'Start' }).click();
-  await page.getByLabel('Time acceleration').selectOption('10');
   const alarms = page.getByRole('region', { name: 'Alarms', exact: true });
   const item = alarms.getByRole('listitem').filter({ hasText: 'CPA alarm' });
+  // ×10 from 40 s before the alarm is due: the page's event time is a frame's.
+  expect((await fastForward(page, 146)).tS).toBeLessThan(180);
+  await expect(item).toHaveCount(0);
   await expect(item).toHaveCount(1, { timeout: 100_000 });
   const text = (await item.textContent())!;
   const tS = seconds(text.split(' ')[0]);

@@ -40,6 +40,36 @@ export async function waitForSimTime(page: Page, tS: number, timeout = 30_000): 
   return snapshot(page);
 }
 
+/**
+ * Runs the uneventful part of a run at ×100 until simulated time reaches `tS`, then goes back to
+ * `thenScale`: the test spends its wall time only where it looks closely. The scale goes back in
+ * the page, in the frame that reaches `tS` (a round trip from the test would overshoot by seconds
+ * of wall time, minutes of simulated time).
+ */
+export async function fastForward(
+  page: Page,
+  tS: number,
+  thenScale: '1' | '10' = '10',
+): Promise<ShipsSnapshot> {
+  const scale = page.getByLabel('Time acceleration');
+  await scale.selectOption('100');
+  await page.evaluate(
+    ([t, back]) =>
+      new Promise<void>((done) => {
+        const select = document.querySelector<HTMLSelectElement>('#time-scale')!;
+        const frame = () => {
+          if ((window.__mts.snapshot()?.tS ?? 0) < t) return void requestAnimationFrame(frame);
+          select.value = back;
+          select.dispatchEvent(new Event('change'));
+          done();
+        };
+        frame();
+      }),
+    [tS, thenScale] as const,
+  );
+  return snapshot(page);
+}
+
 export function readout(page: Page, label: string) {
   return page.getByRole('region', { name: 'Current values' }).getByLabel(label, { exact: true });
 }

@@ -1,6 +1,7 @@
 import { expect, test } from '@playwright/test';
 import {
   field,
+  fastForward,
   fill,
   nextFrames,
   openApp,
@@ -50,7 +51,7 @@ test.describe('the simulator page (offline map)', () => {
     expect(early.ships[0].rudderDeg).toBeCloseTo(Math.min(20, 1.76 * early.tS), 6);
     await expect(field(page, 'Ship speed (kn)')).toHaveJSProperty('readOnly', true);
 
-    const s1 = await waitForSimTime(page, 60);
+    const s1 = await fastForward(page, 60);
     const own = s1.ships[0];
     expect(own.rudderDeg).toBe(20);
     expect(own.headingDeg).toBeGreaterThan(5);
@@ -78,7 +79,7 @@ test.describe('the simulator page (offline map)', () => {
     const s2 = await waitForSimTime(page, tCmd + 10);
     expect(s2.ships[0].rudderCommandDeg).toBe(-20);
     expect(s2.ships[0].rudderDeg).toBeLessThan(20 - 1.76 * 9);
-    const s3 = await waitForSimTime(page, tCmd + 150);
+    const s3 = await fastForward(page, tCmd + 150);
     expect(s3.ships[0].rudderDeg).toBe(-20);
     expect(s3.ships[0].rotDegPerS).toBeLessThan(0);
     const trail2 = await page.evaluate(() => window.__mts.map().trailVertexCount(0));

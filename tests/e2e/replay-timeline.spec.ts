@@ -9,6 +9,7 @@ import { writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { fill, openApp, snapshot, waitForSimTime } from './page-helpers';
 import { drivenVlccFile } from '../scenarioFiles';
+import { TIMED } from './support/timed';
 
 /** Ship `ship`'s heading at whole second `tS` from the CLI's track CSV of `file`. */
 function cliHeadingDeg(file: string, tS: number, ship: string): number {
@@ -121,41 +122,43 @@ test('a recorded run replays on a timeline: a jump to any time matches the CLI',
   await expect(replayButton(page, 'Replay run')).toBeVisible();
 });
 
-test('a 6-hour file: every jump re-simulates from the nearest checkpoint, in well under a second', async ({
-  page,
-}, testInfo) => {
-  test.setTimeout(240_000);
-  const hours = 6;
-  const file = testInfo.outputPath('six-hours.json');
-  writeFileSync(
-    file,
-    // one driven VLCC, a rudder command every 20 min (bench/checkpoint.ts times the same file)
-    JSON.stringify(drivenVlccFile(hours, 'Six hours')),
-  );
-  await openApp(page);
-  await page.locator('input[type=file]').setInputFiles(file);
-  await expect(page.getByText(/Loaded "Six hours"/)).toBeVisible();
-  await replayButton(page, 'Replay run').click();
-  await expect(page.locator('#replay-indexed')).toHaveText(/Timeline ready/, { timeout: 120_000 });
-  const stats = await page.evaluate(() => window.__mts.replay());
-  const figures = [
-    `indexed ${hours} h in ${stats.indexMs.toFixed(0)} ms of slices, ${stats.checkpoints} checkpoints`,
-  ];
-  const jumps = [5 * 3600 + 3570, 3600 + 180, 3 * 3600 + 1830, 21599, 12];
-  const costs: number[] = [];
-  for (const t of jumps) {
-    const j = await jumpTo(page, t);
-    costs.push(j.ms);
-    expect(j.steps).toBeLessThanOrEqual(300 / 0.05);
-    figures.push(`jump to ${t} s: ${j.ms.toFixed(1)} ms (${j.steps} steps re-simulated)`);
-  }
-  const t = 3 * 3600 + 1830;
-  await jumpTo(page, t);
-  const s = await snapshot(page);
-  const cli = cliHeadingDeg(file, t, 'VLCC');
-  figures.push(`at ${t} s: page ${s.ships[0].headingDeg}° vs CLI ${cli}°`);
-  console.log(figures.join('\n'));
-  expect(angleDiff(s.ships[0].headingDeg, cli)).toBeLessThan(0.01);
-  for (const ms of costs) expect(ms).toBeLessThan(1000);
-  await page.screenshot({ path: 'test-results/screens/replay-timeline-6h.png' });
-});
+test(
+  'a 6-hour file: every jump re-simulates from the nearest checkpoint, in well under a second',
+  TIMED,
+  async ({ page }, testInfo) => {
+    test.setTimeout(240_000);
+    const hours = 6;
+    const file = testInfo.outputPath('six-hours.json');
+    writeFileSync(
+      file,
+      // one driven VLCC, a rudder command every 20 min (bench/checkpoint.ts times the same file)
+      JSON.stringify(drivenVlccFile(hours, 'Six hours')),
+    );
+    await openApp(page);
+    await page.locator('input[type=file]').setInputFiles(file);
+    await expect(page.getByText(/Loaded "Six hours"/)).toBeVisible();
+    await replayButton(page, 'Replay run').click();
+    await expect(page.locator('#replay-indexed')).toHaveText(/Timeline ready/, { timeout: 120_000 });
+    const stats = await page.evaluate(() => window.__mts.replay());
+    const figures = [
+      `indexed ${hours} h in ${stats.indexMs.toFixed(0)} ms of slices, ${stats.checkpoints} checkpoints`,
+    ];
+    const jumps = [5 * 3600 + 3570, 3600 + 180, 3 * 3600 + 1830, 21599, 12];
+    const costs: number[] = [];
+    for (const t of jumps) {
+      const j = await jumpTo(page, t);
+      costs.push(j.ms);
+      expect(j.steps).toBeLessThanOrEqual(300 / 0.05);
+      figures.push(`jump to ${t} s: ${j.ms.toFixed(1)} ms (${j.steps} steps re-simulated)`);
+    }
+    const t = 3 * 3600 + 1830;
+    await jumpTo(page, t);
+    const s = await snapshot(page);
+    const cli = cliHeadingDeg(file, t, 'VLCC');
+    figures.push(`at ${t} s: page ${s.ships[0].headingDeg}° vs CLI ${cli}°`);
+    console.log(figures.join('\n'));
+    expect(angleDiff(s.ships[0].headingDeg, cli)).toBeLessThan(0.01);
+    for (const ms of costs) expect(ms).toBeLessThan(1000);
+    await page.screenshot({ path: 'test-results/screens/replay-timeline-6h.png' });
+  },
+);

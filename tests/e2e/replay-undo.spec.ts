@@ -17,7 +17,8 @@ test('a driven run: Reset keeps it one Undo away; saved and loaded again it repl
   await openApp(page);
   await fill(page, 'Rudder command (°)', 0);
   await page.getByRole('button', { name: 'Start' }).click();
-  await page.getByLabel('Time acceleration').selectOption('10');
+  // Driven at ×50: the file records each command at the time it was given, whatever that is.
+  await page.getByLabel('Time acceleration').selectOption('50');
   await waitForSimTime(page, 30);
   await fill(page, 'Rudder command (°)', -20);
   await waitForSimTime(page, 80);

@@ -11,10 +11,7 @@ import { openApp, snapshot } from './page-helpers';
 import { reloadAndRestore } from './support/restore';
 import { loadScenario } from './support/scenarioFile';
 import type { ShipsSnapshot } from '../../src/sim/ship';
-
-// One after another in one worker: the 5 000-ship run's restore is timed (< 2 s), so it does not
-// share the machine with this file's other IndexedDB runs.
-test.describe.configure({ mode: 'default' });
+import { TIMED } from './support/timed';
 
 declare global {
   interface Window {
@@ -87,51 +84,53 @@ async function pauseKeptInLocalStorage(page: Page, tS: number): Promise<ShipsSna
 const fleetState = (s: ShipsSnapshot) =>
   s.ships.map((x) => [x.latDeg, x.lngDeg, x.headingDeg, x.rotDegPerS, x.rudderDeg, x.speedKn]);
 
-test('a 5 000-ship run comes back from IndexedDB after a reload at a late time, exactly, in under 2 s', async ({
-  page,
-}) => {
-  test.setTimeout(600_000);
-  await openApp(page);
-  await loadFleet(page);
-  await page.getByRole('button', { name: 'Start' }).click();
-  await page.getByLabel('Time acceleration').selectOption('10');
-  const figures: string[] = [];
-  const restoreMs: number[] = [];
-  // An early and a late time: the restore's cost does not grow with the run.
-  for (const tS of [30, 1800]) {
-    const before = await pauseAt(page, tS, 480_000);
-    expect(before.ships).toHaveLength(5000);
-    await expect
-      .poll(() => page.evaluate(() => window.__mts.sessionSave().writtenStepCount), { timeout: 60_000 })
-      .toBe(before.stepCount);
-    const save = await page.evaluate(() => window.__mts.sessionSave());
-    expect(save.where).toBe('indexeddb');
-    // Only a pointer in localStorage: the checkpoint is in IndexedDB.
-    const local = await page.evaluate(() => localStorage.getItem('mts.session.v1')!.length);
-    expect(local).toBeLessThan(10_000);
-    const info = await reloadAndRestore(page);
-    expect(info.fromCheckpoint).toBe(true);
-    expect(info.replayedSteps).toBe(0);
-    const after = await snapshot(page);
-    expect(after.stepCount).toBe(before.stepCount);
-    expect(fleetState(after)).toEqual(fleetState(before));
-    // Restore work: reading the checkpoint back plus building the world into its state.
-    const work = info.ms + (info.readMs ?? 0);
-    restoreMs.push(work);
-    figures.push(
-      `t = ${before.tS.toFixed(0)} s: restore ${info.ms.toFixed(0)} ms + IndexedDB read ${info.readMs?.toFixed(0)} ms ` +
-        `(restored ${info.atMs.toFixed(0)} ms after navigation start); last save ${save.lastSaveMs.toFixed(1)} ms ` +
-        `of which checkpoint ${save.lastCheckpointMs.toFixed(1)} ms; localStorage ${local} chars`,
-    );
-    console.log(figures.at(-1));
-    expect(work).toBeLessThan(2000);
-    await page.getByRole('button', { name: 'Resume' }).click();
-    await page.getByLabel('Time acceleration').selectOption('100');
-  }
-  await page.screenshot({ path: 'test-results/screens/restore-big-fleet.png' });
-  // It goes on from the restored state.
-  await page.waitForFunction((t) => (window.__mts.snapshot()?.tS ?? 0) >= t, 905, { timeout: 120_000 });
-});
+test(
+  'a 5 000-ship run comes back from IndexedDB after a reload at a late time, exactly, in under 2 s',
+  TIMED,
+  async ({ page }) => {
+    test.setTimeout(600_000);
+    await openApp(page);
+    await loadFleet(page);
+    await page.getByRole('button', { name: 'Start' }).click();
+    await page.getByLabel('Time acceleration').selectOption('10');
+    const figures: string[] = [];
+    const restoreMs: number[] = [];
+    // An early and a late time: the restore's cost does not grow with the run.
+    for (const tS of [30, 1800]) {
+      const before = await pauseAt(page, tS, 480_000);
+      expect(before.ships).toHaveLength(5000);
+      await expect
+        .poll(() => page.evaluate(() => window.__mts.sessionSave().writtenStepCount), { timeout: 60_000 })
+        .toBe(before.stepCount);
+      const save = await page.evaluate(() => window.__mts.sessionSave());
+      expect(save.where).toBe('indexeddb');
+      // Only a pointer in localStorage: the checkpoint is in IndexedDB.
+      const local = await page.evaluate(() => localStorage.getItem('mts.session.v1')!.length);
+      expect(local).toBeLessThan(10_000);
+      const info = await reloadAndRestore(page);
+      expect(info.fromCheckpoint).toBe(true);
+      expect(info.replayedSteps).toBe(0);
+      const after = await snapshot(page);
+      expect(after.stepCount).toBe(before.stepCount);
+      expect(fleetState(after)).toEqual(fleetState(before));
+      // Restore work: reading the checkpoint back plus building the world into its state.
+      const work = info.ms + (info.readMs ?? 0);
+      restoreMs.push(work);
+      figures.push(
+        `t = ${before.tS.toFixed(0)} s: restore ${info.ms.toFixed(0)} ms + IndexedDB read ${info.readMs?.toFixed(0)} ms ` +
+          `(restored ${info.atMs.toFixed(0)} ms after navigation start); last save ${save.lastSaveMs.toFixed(1)} ms ` +
+          `of which checkpoint ${save.lastCheckpointMs.toFixed(1)} ms; localStorage ${local} chars`,
+      );
+      console.log(figures.at(-1));
+      expect(work).toBeLessThan(2000);
+      await page.getByRole('button', { name: 'Resume' }).click();
+      await page.getByLabel('Time acceleration').selectOption('100');
+    }
+    await page.screenshot({ path: 'test-results/screens/restore-big-fleet.png' });
+    // It goes on from the restored state.
+    await page.waitForFunction((t) => (window.__mts.snapshot()?.tS ?? 0) >= t, 905, { timeout: 120_000 });
+  },
+);
 
 test('IndexedDB refusing the write (quota): the page says so once and keeps the run in localStorage', async ({
   page,

@@ -9,6 +9,7 @@ import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
 import { fillHandyShip, nextFrames, openApp, snapshot, waitForSimTime } from './page-helpers';
 import { reloadAndRestore } from './support/restore';
+import { TIMED } from './support/timed';
 
 const KEY = 'mts.session.v1';
 
@@ -51,60 +52,64 @@ async function longSession(page: Page, hours: number, scenario: unknown): Promis
   );
 }
 
-test('a reload restores a long run from its checkpoint in constant time, exactly', async ({ page }) => {
-  test.setTimeout(300_000);
-  await page.addInitScript((key) => {
-    const s = sessionStorage.getItem('inject-session');
-    if (s) {
-      localStorage.setItem(key, s);
-      sessionStorage.removeItem('inject-session');
+test(
+  'a reload restores a long run from its checkpoint in constant time, exactly',
+  TIMED,
+  async ({ page }) => {
+    test.setTimeout(300_000);
+    await page.addInitScript((key) => {
+      const s = sessionStorage.getItem('inject-session');
+      if (s) {
+        localStorage.setItem(key, s);
+        sessionStorage.removeItem('inject-session');
+      }
+    }, KEY);
+    await openApp(page);
+    await page.getByRole('button', { name: 'Start' }).click();
+    await waitForSimTime(page, 1);
+    await page.getByRole('button', { name: 'Pause' }).click();
+    const paused = await snapshot(page);
+    await checkpointWritten(page, paused.stepCount);
+    // In IndexedDB; localStorage holds only a pointer to it.
+    expect(await page.evaluate((k) => JSON.parse(localStorage.getItem(k)!).run, KEY)).toBeUndefined();
+    const scenario = await savedScenario(page);
+    const figures: string[] = [];
+    const restored: number[] = [];
+    for (const hours of [2, 6]) {
+      await longSession(page, hours, scenario);
+      const replay = await reloadAndRestore(page);
+      expect(replay.fromCheckpoint).toBe(false);
+      const byReplay = await snapshot(page);
+      expect(byReplay.tS).toBeCloseTo(hours * 3600, 6);
+      // The page saves the session (with its checkpoint, in IndexedDB) every 2 s.
+      await checkpointWritten(page, byReplay.stepCount);
+      const size = await page.evaluate((k) => localStorage.getItem(k)!.length, KEY);
+      const fromCheckpoint = await reloadAndRestore(page);
+      expect(fromCheckpoint.fromCheckpoint).toBe(true);
+      expect(fromCheckpoint.readMs).toBeGreaterThan(0);
+      expect(fromCheckpoint.replayedSteps).toBe(0);
+      const byCheckpoint = await snapshot(page);
+      // The same bits as the full replay.
+      expect(byCheckpoint.stepCount).toBe(byReplay.stepCount);
+      expect(byCheckpoint.ships[0].headingDeg).toBe(byReplay.ships[0].headingDeg);
+      expect(byCheckpoint.ships[0].latDeg).toBe(byReplay.ships[0].latDeg);
+      expect(byCheckpoint.ships[0].lngDeg).toBe(byReplay.ships[0].lngDeg);
+      expect(byCheckpoint.ships[0].rotDegPerS).toBe(byReplay.ships[0].rotDegPerS);
+      expect(fromCheckpoint.ms).toBeLessThan(2000);
+      restored.push(fromCheckpoint.ms);
+      figures.push(
+        `${hours} h run: replay from t = 0 ${replay.ms.toFixed(0)} ms, from the checkpoint ${fromCheckpoint.ms.toFixed(1)} ms ` +
+          `+ ${fromCheckpoint.readMs!.toFixed(1)} ms reading it from IndexedDB ` +
+          `(restored ${fromCheckpoint.atMs.toFixed(0)} ms after navigation start; localStorage ${size} chars)`,
+      );
     }
-  }, KEY);
-  await openApp(page);
-  await page.getByRole('button', { name: 'Start' }).click();
-  await waitForSimTime(page, 1);
-  await page.getByRole('button', { name: 'Pause' }).click();
-  const paused = await snapshot(page);
-  await checkpointWritten(page, paused.stepCount);
-  // In IndexedDB; localStorage holds only a pointer to it.
-  expect(await page.evaluate((k) => JSON.parse(localStorage.getItem(k)!).run, KEY)).toBeUndefined();
-  const scenario = await savedScenario(page);
-  const figures: string[] = [];
-  const restored: number[] = [];
-  for (const hours of [2, 6]) {
-    await longSession(page, hours, scenario);
-    const replay = await reloadAndRestore(page);
-    expect(replay.fromCheckpoint).toBe(false);
-    const byReplay = await snapshot(page);
-    expect(byReplay.tS).toBeCloseTo(hours * 3600, 6);
-    // The page saves the session (with its checkpoint, in IndexedDB) every 2 s.
-    await checkpointWritten(page, byReplay.stepCount);
-    const size = await page.evaluate((k) => localStorage.getItem(k)!.length, KEY);
-    const fromCheckpoint = await reloadAndRestore(page);
-    expect(fromCheckpoint.fromCheckpoint).toBe(true);
-    expect(fromCheckpoint.readMs).toBeGreaterThan(0);
-    expect(fromCheckpoint.replayedSteps).toBe(0);
-    const byCheckpoint = await snapshot(page);
-    // The same bits as the full replay.
-    expect(byCheckpoint.stepCount).toBe(byReplay.stepCount);
-    expect(byCheckpoint.ships[0].headingDeg).toBe(byReplay.ships[0].headingDeg);
-    expect(byCheckpoint.ships[0].latDeg).toBe(byReplay.ships[0].latDeg);
-    expect(byCheckpoint.ships[0].lngDeg).toBe(byReplay.ships[0].lngDeg);
-    expect(byCheckpoint.ships[0].rotDegPerS).toBe(byReplay.ships[0].rotDegPerS);
-    expect(fromCheckpoint.ms).toBeLessThan(2000);
-    restored.push(fromCheckpoint.ms);
-    figures.push(
-      `${hours} h run: replay from t = 0 ${replay.ms.toFixed(0)} ms, from the checkpoint ${fromCheckpoint.ms.toFixed(1)} ms ` +
-        `+ ${fromCheckpoint.readMs!.toFixed(1)} ms reading it from IndexedDB ` +
-        `(restored ${fromCheckpoint.atMs.toFixed(0)} ms after navigation start; localStorage ${size} chars)`,
-    );
-  }
-  console.log(figures.join('\n'));
-  await page.screenshot({ path: 'test-results/screens/restore-checkpoint-6h.png' });
-  // Resume goes on from the restored state.
-  await page.getByRole('button', { name: 'Resume' }).click();
-  await waitForSimTime(page, 6 * 3600 + 1);
-});
+    console.log(figures.join('\n'));
+    await page.screenshot({ path: 'test-results/screens/restore-checkpoint-6h.png' });
+    // Resume goes on from the restored state.
+    await page.getByRole('button', { name: 'Resume' }).click();
+    await waitForSimTime(page, 6 * 3600 + 1);
+  },
+);
 
 const status = (page: Page) => page.locator('#autopilot-status');
 const panelButton = (page: Page, name: string) =>

@@ -26,6 +26,7 @@ test('Copy link on a driven run: the link holds what Save scenario writes, and o
   context,
   browser,
 }, testInfo) => {
+  test.setTimeout(120_000); // a run, then the link opened in a second browser context
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await openApp(page);
   // A setting in this page's address (?nmea=) is not passed on in the link.
@@ -81,6 +82,7 @@ test('a truncated or edited link: a clear message and the default page, nothing 
   page,
   browser,
 }) => {
+  test.setTimeout(120_000); // four page loads, each its own browser context
   await openApp(page);
   const defaultLat = await page.getByRole('textbox', { name: 'Latitude (°)', exact: true }).inputValue();
   const value = await encodeShare(JSON.stringify(JSON.parse(CROSSING)));

@@ -42,7 +42,7 @@ export interface LateLandPage {
 
 export class LateLand {
   private onOffer: KeptRun | null = null;
-  private cameBack: { kept: KeptRun; world: unknown } | null = null;
+  private cameBack: { kept: KeptRun; runId: number } | null = null;
   private lastUnchecked: UncheckedLoad<BeforeLoad> | null = null;
   private loadedQueue: readonly ScenarioShip[] | null = null;
   private readonly deps: LateLandDeps<BeforeLoad>;
@@ -52,7 +52,7 @@ export class LateLand {
     this.deps = {
       isLoaded: (s) => page.loaded() === s,
       runShips: () => c.runShips,
-      runCameBackFrom: (kept) => this.cameBack?.kept === kept && this.cameBack.world === c.currentWorld,
+      runCameBackFrom: (kept) => this.cameBack?.kept === kept && this.cameBack.runId === c.runId,
       keptRun: () => this.onOffer,
       hideUndo: () => this.hideUndo(),
       startsOnLand: (ships) => page.startsOnLand(ships),
@@ -109,7 +109,7 @@ export class LateLand {
   /** Undo brought `kept` back: the run going now is from before whatever load ended it. */
   broughtBack(kept: KeptRun): void {
     this.onOffer = null;
-    this.cameBack = { kept, world: this.page.controller.currentWorld };
+    this.cameBack = { kept, runId: this.page.controller.runId };
   }
 
   hideUndo(): void {

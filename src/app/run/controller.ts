@@ -20,7 +20,7 @@ import { SimLoop, isTimeScale, nextTimeScale } from './loop';
 import { RunEvents } from './runEvents';
 import type { AlarmEvent } from '../traffic/alarms';
 import { RunRecording } from '../record/recording';
-import { restoredWorld, takeRunCheckpoint, type RunCheckpoint } from '../persist/runRestore';
+import { pilotRouteDeg, restoredWorld, takeRunCheckpoint, type RunCheckpoint } from '../persist/runRestore';
 import { RunStateMachine, type RunState } from './runState';
 import { ShipQueue } from './shipQueue';
 import { scenarioShips } from '../../io/trafficScenario';
@@ -42,6 +42,7 @@ import {
   type ScenarioShip,
 } from '../../io/scenario';
 import type { World } from '../../sim/world/world';
+import type { LatLngDeg } from '../../geo/geodesy';
 import type { LandIndex } from '../../sim/traffic/landIndex';
 import type { WorldSnapshot } from '../../sim/ship';
 import { FrameRecord } from '../../sim/frame/frameRecord';
@@ -282,6 +283,11 @@ export class Controller implements SimCommands {
     this.helmPath.hold('autopilot');
     this.publishHelm();
     return true;
+  }
+
+  /** The own ship's route, in degrees, while her autopilot follows one (null: none). */
+  autopilotRouteDeg(): LatLngDeg[] | null {
+    return this.world && this.autopilotStatus()?.mode === 'route' ? pilotRouteDeg(this.world, 0) : null;
   }
 
   /** The own ship's autopilot as the panel shows it (null: off). */

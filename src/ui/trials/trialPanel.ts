@@ -224,6 +224,9 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
   let lastFit: KtFitOutcome | null = null;
   /** While a trial runs: the loop turn (ms) its progress was last shown at (NaN: from the next turn). */
   let progressAtMs: number | null = null;
+  /** The own ship's speed in the latest frame record (the stopping trial shows it). */
+  let ownSpeedKn: number | null = null;
+  controller.events.on('frame', ({ frame }) => (ownSpeedKn = frame.ship(0)?.speedKn ?? null));
   // On the loop's tick, every PROGRESS_MS: no timer of its own.
   controller.events.on('afterFrame', ({ nowMs }) => {
     if (progressAtMs === null) return;
@@ -263,8 +266,7 @@ export function mountTrialPanel(container: HTMLElement, deps: TrialPanelDeps): T
     const p = controller.trialProgress();
     const r = controller.activeTrial;
     if (!p || !r) return;
-    const snap = controller.currentSnapshot?.ship(0);
-    const speed = r.kind === 'stopping' && snap ? `, speed ${snap.speedKn.toFixed(1)} kn` : '';
+    const speed = r.kind === 'stopping' && ownSpeedKn !== null ? `, speed ${ownSpeedKn.toFixed(1)} kn` : '';
     status.textContent = `Running: ${describeTrial(r)}; t = ${p.tS.toFixed(0)} s, heading change ${Math.abs(
       p.headingChangeDeg,
     ).toFixed(0)}°${speed}. The helmsman has the helm.`;

@@ -17,7 +17,7 @@ const tooLong = `(file): goes on past the ${limitMb} limit for a scenario file`;
 /** Well past the limit's reading time; a CLI that reads without end is killed here (and fails). */
 const KILL_AFTER_MS = 60_000;
 const cli = (name: string, args: string[], input?: string) =>
-  spawnSync('npx', ['tsx', `src/cli/${name}.ts`, ...args], {
+  spawnSync(process.execPath, ['--import', 'tsx', `src/cli/${name}.ts`, ...args], {
     encoding: 'utf8',
     timeout: KILL_AFTER_MS,
     ...(input === undefined ? {} : { input }),

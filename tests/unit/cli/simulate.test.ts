@@ -11,7 +11,9 @@ const SLOW = 60_000;
 
 const dir = mkdtempSync(join(tmpdir(), 'mts-cli-'));
 function simulate(...args: string[]) {
-  return spawnSync('npx', ['tsx', 'src/cli/simulate.ts', ...args], { encoding: 'utf8' });
+  return spawnSync(process.execPath, ['--import', 'tsx', 'src/cli/simulate.ts', ...args], {
+    encoding: 'utf8',
+  });
 }
 
 const example = JSON.parse(readFileSync('examples/vlcc-35-turn.json', 'utf8'));

@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 const SLOW = 120_000; // spawns tsx and loads land-10m (a few seconds on a loaded machine)
 const dir = mkdtempSync(join(tmpdir(), 'mts-events-'));
 const simulate = (...args: string[]) =>
-  spawnSync('npx', ['tsx', 'src/cli/simulate.ts', ...args], { encoding: 'utf8' });
+  spawnSync(process.execPath, ['--import', 'tsx', 'src/cli/simulate.ts', ...args], { encoding: 'utf8' });
 
 describe('simulate --events', () => {
   it(

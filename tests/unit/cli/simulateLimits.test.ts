@@ -21,7 +21,9 @@ describe('simulate CLI: no endless run, streamed, interruptible', () => {
     () => {
       const file = scenarioFile('long.json', { durationS: 1e7 });
       const out = join(dir, 'long.csv');
-      const r = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', file, '--out', out], { encoding: 'utf8' });
+      const r = spawnSync(process.execPath, ['--import', 'tsx', 'src/cli/simulate.ts', file, '--out', out], {
+        encoding: 'utf8',
+      });
       expect(r.status).toBe(2);
       expect(r.stderr).toContain(
         `simulate: durationS: 10000000 s at dtS = 0.05 s is 2.00e8 steps × 1 ship(s) = 2.00e8 ship-steps, more than the limit of ${(MAX_SHIP_STEPS / 1e7).toFixed(2)}e7`,

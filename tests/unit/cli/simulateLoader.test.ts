@@ -13,7 +13,10 @@ import { describe, expect, it } from 'vitest';
 const SLOW = 120_000;
 const dir = mkdtempSync(join(tmpdir(), 'mts-loader-'));
 const simulate = (...args: string[]) =>
-  spawnSync('npx', ['tsx', 'src/cli/simulate.ts', ...args], { encoding: 'utf8', timeout: SLOW });
+  spawnSync(process.execPath, ['--import', 'tsx', 'src/cli/simulate.ts', ...args], {
+    encoding: 'utf8',
+    timeout: SLOW,
+  });
 const text = readFileSync('examples/vlcc-35-turn.json', 'utf8');
 
 function file(name: string, bytes: Buffer): string {

@@ -25,7 +25,10 @@ import { TRACK_CSV_HEADER } from '../../../src/io/trackCsv';
 const SLOW = 120_000; // each case spawns tsx (and --events loads the coastline)
 const dir = mkdtempSync(join(tmpdir(), 'mts-out-'));
 const simulate = (...args: string[]) =>
-  spawnSync('npx', ['tsx', 'src/cli/simulate.ts', ...args], { encoding: 'utf8', timeout: SLOW });
+  spawnSync(process.execPath, ['--import', 'tsx', 'src/cli/simulate.ts', ...args], {
+    encoding: 'utf8',
+    timeout: SLOW,
+  });
 
 const scenarioText = JSON.stringify({
   ...JSON.parse(readFileSync('examples/vlcc-35-turn.json', 'utf8')),

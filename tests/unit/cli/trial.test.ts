@@ -25,7 +25,10 @@ function scenario(model: object, over: Record<string, unknown> = {}): string {
 }
 
 function trial(...args: string[]) {
-  const r = spawnSync('npx', ['tsx', 'src/cli/trial.ts', ...args], { encoding: 'utf8', timeout: 60000 });
+  const r = spawnSync(process.execPath, ['--import', 'tsx', 'src/cli/trial.ts', ...args], {
+    encoding: 'utf8',
+    timeout: 60000,
+  });
   return { code: r.status, out: r.stdout, err: r.stderr };
 }
 
