@@ -12,7 +12,7 @@
  * of Google's functions for the Geodesy interface.
  */
 import type { Geodesy, LatLngDeg } from './geodesy';
-import { degToRad, radToDeg } from '../units/units';
+import { degToRad, radToDeg, wrapRadPi } from '../units/units';
 
 export const EARTH_RADIUS_M = 6378137;
 
@@ -24,6 +24,77 @@ export function wrapLngRad(lng: number): number {
     if (lng <= -Math.PI) lng += twoPi;
   }
   return lng;
+}
+
+/**
+ * Whether a move of `distanceM` from latitude `latRad` can reach a pole: its length is at least
+ * half the distance to the pole. There the closed-form offset above loses the crossing (its
+ * latitude comes back through asin and its longitude from an atan2 of two vanishing terms, so a
+ * ship sailing north bounced between two points beside the pole), and the local north turns
+ * under the traveller: such moves go by polarOffsetRad. Everywhere else the closed form is kept,
+ * bit for bit.
+ */
+export function nearPole(latRad: number, distanceM: number): boolean {
+  return (HALF_PI - Math.abs(latRad)) * EARTH_RADIUS_M <= 2 * distanceM;
+}
+
+const HALF_PI = Math.PI / 2;
+const polarScratch = [0, 0, 0];
+
+/**
+ * Offset along a great circle by unit vectors, good at and over a pole: `out[0]` latitude,
+ * `out[1]` longitude in (−π, π], `out[2]` how far the great circle's heading turned on the way
+ * (heading at the end − heading at the start, in (−π, π]): π for a move over the pole along a
+ * meridian, about Δλ·sinφ elsewhere. A ship that passes a pole adds it to her heading, so she
+ * sails on along the same great circle (the heading flips by 180° over the pole).
+ */
+export function polarOffsetRad(
+  latRad: number,
+  lngRad: number,
+  distanceM: number,
+  cosH: number,
+  sinH: number,
+  out: number[] | Float64Array,
+): void {
+  const delta = distanceM / EARTH_RADIUS_M;
+  const cosD = Math.cos(delta);
+  const sinD = Math.sin(delta);
+  const sinLat = Math.sin(latRad);
+  const cosLat = Math.cos(latRad);
+  const sinLng = Math.sin(lngRad);
+  const cosLng = Math.cos(lngRad);
+  // Start point P, its local north N and east E (defined by the longitude, even on the pole).
+  const px = cosLat * cosLng;
+  const py = cosLat * sinLng;
+  const pz = sinLat;
+  const nx = -sinLat * cosLng;
+  const ny = -sinLat * sinLng;
+  const nz = cosLat;
+  const ex = -sinLng;
+  const ey = cosLng;
+  // Direction of travel T, the end point Q = P·cosδ + T·sinδ and the direction there T·cosδ − P·sinδ.
+  const tx = cosH * nx + sinH * ex;
+  const ty = cosH * ny + sinH * ey;
+  const tz = cosH * nz;
+  const qx = px * cosD + tx * sinD;
+  const qy = py * cosD + ty * sinD;
+  const qz = pz * cosD + tz * sinD;
+  const ux = tx * cosD - px * sinD;
+  const uy = ty * cosD - py * sinD;
+  const uz = tz * cosD - pz * sinD;
+  const rho = Math.hypot(qx, qy);
+  const lat2 = Math.atan2(qz, rho);
+  // Exactly on the pole the longitude is the one she came by (any would do; this one is stable).
+  const lng2 = rho > 0 ? Math.atan2(qy, qx) : lngRad;
+  const sinLat2 = Math.sin(lat2);
+  const cosLat2 = Math.cos(lat2);
+  const sinLng2 = Math.sin(lng2);
+  const cosLng2 = Math.cos(lng2);
+  const north2 = -ux * sinLat2 * cosLng2 - uy * sinLat2 * sinLng2 + uz * cosLat2;
+  const east2 = -ux * sinLng2 + uy * cosLng2;
+  out[0] = lat2;
+  out[1] = wrapLngRad(lng2);
+  out[2] = wrapRadPi(Math.atan2(east2, north2) - Math.atan2(sinH, cosH));
 }
 
 /**
@@ -39,6 +110,12 @@ export function offsetRad(
   sinH: number,
   out: Float64Array | number[],
 ): void {
+  if (nearPole(latRad, distanceM)) {
+    polarOffsetRad(latRad, lngRad, distanceM, cosH, sinH, polarScratch);
+    out[0] = polarScratch[0];
+    out[1] = polarScratch[1];
+    return;
+  }
   const delta = distanceM / EARTH_RADIUS_M;
   const cosD = Math.cos(delta);
   const sinD = Math.sin(delta);
@@ -98,6 +175,8 @@ export const sphericalGeodesy: Geodesy = {
  * `offsetRad` for many points at once, in place — the simulation's position pass over its
  * columns: point i moves by the north/east displacement (northM[i], eastM[i]) along the great
  * circle of that direction, and its distance d is added to runM[i]. Points with d = 0 stay.
+ * turnRad[i] is how far the point's heading must turn to go on along its great circle: 0 but for
+ * moves that can reach a pole (nearPole; π over the pole); the count of those is returned.
  * The same expressions as offsetRad (tests check the bits agree); a separate loop because the
  * hot path of a many-ship step cannot afford a call per point.
  */
@@ -108,13 +187,25 @@ export function offsetAllRad(
   northM: Float64Array,
   eastM: Float64Array,
   runM: Float64Array,
-): void {
+  turnRad: Float64Array,
+): number {
+  let nearPoles = 0;
   for (let i = 0; i < count; i++) {
+    turnRad[i] = 0;
     const dN = northM[i];
     const dE = eastM[i];
     const d = Math.sqrt(dN * dN + dE * dE);
     if (!(d > 0)) continue;
     const lat = latRad[i];
+    if (nearPole(lat, d)) {
+      polarOffsetRad(lat, lngRad[i], d, dN / d, dE / d, polarScratch);
+      latRad[i] = polarScratch[0];
+      lngRad[i] = polarScratch[1];
+      turnRad[i] = polarScratch[2];
+      runM[i] += d;
+      nearPoles++;
+      continue;
+    }
     const delta = d / EARTH_RADIUS_M;
     const cosD = Math.cos(delta);
     const sinD = Math.sin(delta);
@@ -134,4 +225,5 @@ export function offsetAllRad(
     lngRad[i] = lng;
     runM[i] += d;
   }
+  return nearPoles;
 }

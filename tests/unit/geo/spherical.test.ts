@@ -88,6 +88,7 @@ describe('spherical geodesy (Google geometry formulas, R = 6 378 137 m)', () => 
           Float64Array.from(pts, (p) => p.dN),
           Float64Array.from(pts, (p) => p.dE),
           run,
+          new Float64Array(n),
         );
         const out = [0, 0];
         return pts.every((p, i) => {
