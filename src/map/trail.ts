@@ -16,6 +16,12 @@
  * Longitudes are stored continuous (unwrapped: each point within 180° of the previous one), so a
  * track across the antimeridian is one unbroken line; LatLng consumers that wrap (Google) do not care.
  *
+ * A ship that passes over a pole comes back down on the far meridian, 180° of longitude away: a
+ * straight segment between the two sides would be drawn across the map. So the trail goes up to
+ * the pole on her meridian, and from the pole down the far one: two vertices on the pole (latitude
+ * ±90°) between the sides, and the segment joining them — along the pole, which on a Mercator map is
+ * the top or bottom edge — is a gap the drawers leave out (`poleGapAfter`). Thinning keeps them.
+ *
  * Units: degrees for lat/lng/course, metres for distances.
  */
 import type { Geodesy, LatLngDeg } from '../geo/geodesy';
@@ -60,6 +66,25 @@ export function angleDiffDeg(a: number, b: number): number {
 /** `lngDeg` shifted by a multiple of 360° to lie within 180° of `refLngDeg`. */
 export function unwrapLngDeg(lngDeg: number, refLngDeg: number): number {
   return refLngDeg + angleDiffDeg(lngDeg, refLngDeg);
+}
+
+/**
+ * Whether the segment from point `i` to point `i + 1` of `path` runs along a pole (both points on
+ * the same pole: a ship passing over it) — drawers leave it out.
+ */
+export function poleGapAfter(path: TrailPath, i: number): boolean {
+  const lat = path.latDegAt(i);
+  return (lat === 90 || lat === -90) && i + 1 < path.length && path.latDegAt(i + 1) === lat;
+}
+
+/**
+ * Whether a move from (latA, lngA) to (latB, lngB), the latter unwrapped to within 180° of the
+ * former, went round a pole rather than across the map: more than a quarter turn of longitude in
+ * one move (a frame's move away from the poles changes the longitude by a tiny fraction of that),
+ * with both ends on the same side of the equator.
+ */
+function passedPole(latA: number, lngA: number, latB: number, lngB: number): boolean {
+  return Math.abs(lngB - lngA) > 90 && latA * latB > 0;
 }
 
 /** Points the storage starts with (it doubles as the trail grows, up to the bound). */
@@ -174,6 +199,9 @@ export class Trail implements TrailPath {
       this.tail = false;
       return 'append';
     }
+    const prevLat = this.latDegAt(this.n - 1);
+    const prevLng = this.lngDegAt(this.n - 1);
+    if (passedPole(prevLat, prevLng, p.lat, p.lng)) return this.overPole(prevLat, prevLng, p, courseDeg);
     const last = this.read(this.lastIdx, this.from);
     const d = this.geodesy.computeDistanceBetween(last, p);
     if (d < this.minSegmentM) {
@@ -212,6 +240,30 @@ export class Trail implements TrailPath {
     return change;
   }
 
+  /**
+   * The ship went over the pole since the last point: that point is kept (a vertex), the trail
+   * goes up to the pole on its meridian, over the gap along the pole, down the far meridian to
+   * `p`, which becomes the last vertex. The drawers draw it whole.
+   */
+  private overPole(prevLat: number, prevLng: number, p: LatLngDeg, courseDeg?: number): TrailChange {
+    const poleLat = prevLat > 0 ? 90 : -90;
+    const pLat = p.lat;
+    const pLng = p.lng;
+    this.cand.lat = poleLat;
+    this.cand.lng = prevLng;
+    this.append(this.cand);
+    this.cand.lng = pLng;
+    this.append(this.cand);
+    this.cand.lat = pLat;
+    this.append(this.cand);
+    this.lastIdx = this.n - 1;
+    // Past the pole the course is the great circle's going on (south from the north pole).
+    this.lastCourseDeg = courseDeg ?? (poleLat > 0 ? 180 : 0);
+    this.tail = false;
+    if (this.n > this.maxVertices) this.thinOlderHalf();
+    return 'rebuild';
+  }
+
   private read(i: number, out: { lat: number; lng: number }): LatLngDeg {
     out.lat = this.xy[2 * i];
     out.lng = this.xy[2 * i + 1];
@@ -238,7 +290,9 @@ export class Trail implements TrailPath {
     const half = Math.floor(this.n / 2);
     let k = 0;
     for (let i = 0; i < this.n; i++) {
-      if (i < half && i % 2 !== 0) continue;
+      // A vertex on a pole is one end of a pole crossing: both ends stay, or the gap would go.
+      const onPole = Math.abs(this.xy[2 * i]) === 90;
+      if (i < half && i % 2 !== 0 && !onPole) continue;
       this.xy[2 * k] = this.xy[2 * i];
       this.xy[2 * k + 1] = this.xy[2 * i + 1];
       k++;

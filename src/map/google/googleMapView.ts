@@ -3,7 +3,8 @@
  * a google.maps.Map of the chosen type (roadmap / satellite / hybrid / terrain) with its keyboard
  * shortcuts off (the arrow keys steer the ship); per ship a Polyline trail whose path (an MVCArray)
  * is extended in place with the decimated positions (trail.ts: push / setAt on the tail, setPath
- * only after thinning) and a Polygon hull to scale or heading symbol (hull.ts, corners from Google's
+ * only after thinning; a pass over a pole starts a new Polyline, so no line runs along the map's
+ * edge between the two sides) and a Polygon hull to scale or heading symbol (hull.ts, corners from Google's
  * computeOffset); markers for the start and the annotations (googleMarkers.ts).
  *
  * Traffic: every ship is drawn on one canvas in an OverlayView (googleTrafficOverlay.ts,
@@ -32,7 +33,7 @@ import { ScreenProjection } from '../traffic/webMercator';
 import { createGoogleTrafficOverlay, type GoogleTrafficOverlay } from './googleTrafficOverlay';
 import { shipColor } from '../../style/palette';
 import { ShipLayers, type ShipDrawer } from '../shipLayers';
-import type { TrailPath } from '../trail';
+import { poleGapAfter, type TrailPath } from '../trail';
 import { ARROW_COLORS, EnvironmentArrows, type ArrowKind } from '../environmentArrows';
 import { googleGeodesy } from './googleGeodesy';
 import type { GoogleLibraries } from './googleLoader';
@@ -51,9 +52,11 @@ export interface GoogleMapOptions {
 
 /** One ship's drawn objects: its trail and its hull or symbol. */
 interface ShipDrawing {
-  readonly line: google.maps.Polyline;
+  /** The trail's lines: one, or one more for each pass over a pole (the gap is not drawn). */
+  readonly lines: google.maps.Polyline[];
   readonly outline: google.maps.Polygon;
   readonly trail: TrailPath;
+  readonly color: string;
 }
 
 export function toMapType(s: string | undefined): GoogleMapType {
@@ -269,18 +272,36 @@ export class GoogleMapView implements MapView, MapInspection {
     const map = this.map;
     // Google's polyline path holds one LatLng per vertex (its API has no other form).
     const latLngAt = (t: TrailPath, i: number) => new core.LatLng(t.latDegAt(i), t.lngDegAt(i));
+    const trailLine = (color: string) =>
+      new maps.Polyline({
+        map,
+        path: [],
+        strokeColor: color,
+        strokeOpacity: 0.9,
+        strokeWeight: 2,
+        clickable: false,
+        zIndex: 10,
+      });
+    // The whole trail, one Polyline per part between pole gaps (a Polyline has no gaps of its own).
+    const rebuildLines = (d: ShipDrawing) => {
+      let part = 0;
+      let path: google.maps.LatLng[] = [];
+      const flush = () => {
+        if (part === d.lines.length) d.lines.push(trailLine(d.color));
+        d.lines[part++].setPath(path);
+        path = [];
+      };
+      for (let i = 0; i < d.trail.length; i++) {
+        path.push(latLngAt(d.trail, i));
+        if (poleGapAfter(d.trail, i)) flush();
+      }
+      flush();
+      for (const line of d.lines.splice(part)) line.setMap(null);
+    };
     return {
       create: (index, trail) => {
         const color = shipColor(index);
-        const line = new maps.Polyline({
-          map,
-          path: [],
-          strokeColor: color,
-          strokeOpacity: 0.9,
-          strokeWeight: 2,
-          clickable: false,
-          zIndex: 10,
-        });
+        const line = trailLine(color);
         const outline = new maps.Polygon({
           map,
           paths: [],
@@ -291,23 +312,23 @@ export class GoogleMapView implements MapView, MapInspection {
           clickable: false,
           zIndex: 20,
         });
-        return { line, outline, trail };
+        return { lines: [line], outline, trail, color };
       },
-      appendTrail: (d) => d.line.getPath().push(latLngAt(d.trail, d.trail.length - 1)),
+      appendTrail: (d) => {
+        const n = d.trail.length;
+        if (n >= 2 && poleGapAfter(d.trail, n - 2)) return rebuildLines(d);
+        d.lines[d.lines.length - 1].getPath().push(latLngAt(d.trail, n - 1));
+      },
       moveTrailTail: (d) => {
-        const path = d.line.getPath();
+        const path = d.lines[d.lines.length - 1].getPath();
         path.setAt(path.getLength() - 1, latLngAt(d.trail, d.trail.length - 1));
       },
-      rebuildTrail: (d) => {
-        const path: google.maps.LatLng[] = [];
-        for (let i = 0; i < d.trail.length; i++) path.push(latLngAt(d.trail, i));
-        d.line.setPath(path);
-      },
+      rebuildTrail: (d) => rebuildLines(d),
       setOutline: (d, points) => d.outline.setPath(points.map((p) => new core.LatLng(p.lat, p.lng))),
       setOutlineKind: (d, kind) =>
         d.outline.setOptions({ strokeColor: kind === 'hull' ? '#111111' : '#ffffff', strokeWeight: 1 }),
       remove: (d) => {
-        d.line.setMap(null);
+        for (const line of d.lines) line.setMap(null);
         d.outline.setMap(null);
       },
       zoom: () => map.getZoom() ?? 5,

@@ -18,7 +18,8 @@
  * scaled with the map, as Leaflet's own renderers do (leaflet-zoom-animated), and redrawn at the
  * new zoom when it ends. Longitudes are drawn as they are stored (continuous, not wrapped to the
  * copy of the world nearest the view), as Leaflet draws a polyline: a trail across the
- * antimeridian is one line.
+ * antimeridian is one line. Over a pole the segment between the trail's two pole vertices is left
+ * out (trail.ts): the line goes up to the map's edge on one meridian and down from it on the other.
  *
  * Strokes are opaque and the layer as a whole is 90 % opaque, so segments stroked one by one do
  * not darken where they meet; crossing trails of two ships do not blend (the later stroke is on
@@ -28,7 +29,7 @@ import L from 'leaflet';
 
 import { fitCanvas } from '../fitCanvas';
 import { NextFrame } from '../../frame/nextFrame';
-import type { TrailPath } from '../trail';
+import { poleGapAfter, type TrailPath } from '../trail';
 import { mercatorY, worldSizePx } from '../traffic/webMercator';
 
 export const TRAIL_PANE = 'mtsTrails';
@@ -203,7 +204,13 @@ export class TrailCanvasLayer {
     const p = t.path;
     ctx.beginPath();
     ctx.moveTo(this.x(p.lngDegAt(from)), this.y(p.latDegAt(from)));
-    for (let i = from + 1; i <= to; i++) ctx.lineTo(this.x(p.lngDegAt(i)), this.y(p.latDegAt(i)));
+    for (let i = from + 1; i <= to; i++) {
+      const x = this.x(p.lngDegAt(i));
+      const y = this.y(p.latDegAt(i));
+      // Over a pole the trail jumps from one side of the map to the other: no line along the edge.
+      if (poleGapAfter(p, i - 1)) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
     ctx.strokeStyle = t.color;
     ctx.stroke();
   }
