@@ -10,7 +10,9 @@
  *
  * Every ship model's state vector starts with the same four entries, so the world, trials and
  * readouts can find them without knowing the model:
- *   [0] north displacement from the start, m (integrated in the local tangent plane)
+ *   [0] north displacement from the start, m (integrated in the local tangent plane: the sum of
+ *       the local north moves — past a pole, where local north turns round, it runs back as the
+ *       latitude does, so along a meridian it stays R·(lat − lat0))
  *   [1] east displacement from the start, m
  *   [2] heading ψ, rad (not wrapped inside the state, so it stays smooth; wrap when shown)
  *   [3] rate of turn r, rad/s

@@ -131,6 +131,25 @@ export class HeadingController implements ReferenceState {
     const g = this.gains;
     if (!this.started) this.reset(psiRad, rRadPerS);
     const accel = advanceReference(this, g, targetRad, h);
+    return this.steer(h, accel, psiRad, rRadPerS);
+  }
+
+  /**
+   * One update that takes the reference as given (heading `psiRefRad` near the ship's unwrapped
+   * heading, rate `rRefRadPerS`) instead of planning it: a turn steered along a planned track sets
+   * it from where the ship is on the track. The reference then goes on from there (bumpless).
+   */
+  follow(h: number, psiRefRad: number, rRefRadPerS: number, psiRad: number, rRadPerS: number): number {
+    if (!this.started) this.reset(psiRad, rRadPerS);
+    const accel = (rRefRadPerS - this.rRef) / h;
+    this.psiRef = psiRad + wrapRadPi(psiRefRad - psiRad);
+    this.rRef = rRefRadPerS;
+    return this.steer(h, accel, psiRad, rRadPerS);
+  }
+
+  /** The PID with feedforward on the reference as it now stands. */
+  private steer(h: number, accel: number, psiRad: number, rRadPerS: number): number {
+    const g = this.gains;
     // PID with feedforward.
     const err = wrapRadPi(this.psiRef - psiRad);
     const ff = g.ffAccel * accel + g.ffRate * this.rRef;

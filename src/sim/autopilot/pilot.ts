@@ -53,6 +53,14 @@ abstract class PilotBase implements ShipPilot {
   /** Heading to steer for, rad, given the ship's position and heading. */
   protected abstract target(world: World, index: number, psiRad: number): number;
 
+  /**
+   * NaN: the target is a heading to turn to (the controller plans the turn). Otherwise the target
+   * is the reference heading itself, turning at this rate, rad/s (a turn along a planned track).
+   */
+  protected referenceRate(_world: World, _index: number): number {
+    return NaN;
+  }
+
   beforeStep(world: World, index: number): void {
     if (this.countdown > 0) {
       this.countdown--;
@@ -62,7 +70,10 @@ abstract class PilotBase implements ShipPilot {
     const y = world.state(index);
     const psi = y[IDX_PSI];
     const target = this.target(world, index, psi);
-    const cmd = this.controller.update(this.periodS, target, psi, y[IDX_R]);
+    const rRef = this.referenceRate(world, index);
+    const cmd = Number.isNaN(rRef)
+      ? this.controller.update(this.periodS, target, psi, y[IDX_R])
+      : this.controller.follow(this.periodS, target, rRef, psi, y[IDX_R]);
     // Quantised, then clamped so the world stores exactly q (no re-issue every update at the limit).
     const max = this.controller.gains.maxRudderRad;
     const q = Math.max(-max, Math.min(max, Math.round(cmd / COMMAND_QUANTUM_RAD) * COMMAND_QUANTUM_RAD));
@@ -95,6 +106,8 @@ export class HeadingPilot extends PilotBase {
 export class RoutePilot extends PilotBase {
   readonly guidance: RouteGuidance;
   private lastTarget = NaN;
+  /** True while the guidance steers a turn along its planned track (else absent). */
+  private inTrackedTurn: true | undefined = undefined;
   private readonly current = new Float64Array(2);
 
   constructor(
@@ -117,6 +130,18 @@ export class RoutePilot extends PilotBase {
   }
 
   protected target(world: World, index: number, psiRad: number): number {
+    const target = this.guidanceTarget(world, index, psiRad);
+    const r = this.guidance.turnRateRadPerS;
+    // Out of a turn steered along its track, LOS again: the integral held the turn's yaw (the
+    // hull's resistance to turning, its drift), not a bias of the straight leg — carried on, it
+    // would pull her off the new leg for minutes.
+    if (Number.isNaN(r) && this.inTrackedTurn) this.controller.integral = 0;
+    // Absent unless set (a checkpoint of a pilot without tracked turns holds what it always held).
+    this.inTrackedTurn = Number.isNaN(r) ? undefined : true;
+    return target;
+  }
+
+  private guidanceTarget(world: World, index: number, psiRad: number): number {
     const p = world.positionRad(index);
     const c = this.current;
     if (this.guidance.options.currentCompensation === false || !world.currentAt(index, c)) {
@@ -132,6 +157,12 @@ export class RoutePilot extends PilotBase {
     const course = this.guidance.update(p.latRad, p.lngRad, psiRad + wrapRadPi(cog - psiRad));
     this.lastTarget = psiRad + wrapRadPi(headingForCourse(course, u, c[0], c[1]) - psiRad);
     return this.lastTarget;
+  }
+
+  protected override referenceRate(world: World, index: number): number {
+    const r = this.guidance.turnRateRadPerS;
+    // The track is planned at the approach speed: at the speed she makes, the same track turns slower.
+    return Number.isNaN(r) ? r : (r * world.speedThroughWaterMps(index)) / this.profile.speedMps;
   }
 
   status(): PilotStatus {

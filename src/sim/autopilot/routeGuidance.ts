@@ -22,6 +22,16 @@
  * pilot steers the next leg's course (the turn) until the heading is within TURN_END of it, then
  * LOS again.
  *
+ * Option trackTurns: the turn is steered along its planned track rather than open loop. From the
+ * wheel-over the reference heading is the planned course at the ship's nearest planned point, less
+ * a pull back onto the track over TURN_PULL_LENGTHS ship lengths, turning at the planned rate
+ * (scaled to the speed she makes): a hull whose course over ground lags its heading in the turn
+ * (an MMG ship's drift angle) or that slows in it still comes out on the new leg, where the
+ * reference turn steered open loop leaves the KVLCC2 0.11 L off 2.5 km into the next leg of a 90°
+ * turn. LOS takes over within TURN_END of the planned turn's end, the heading controller's integral
+ * (which held the turn's yaw) dropped. Still water only; off by default (the stored runs replay as
+ * they were).
+ *
  * A waypoint counts as passed (the next leg becomes active) at the first of:
  *  - the wheel-over point (distance to go along the leg ≤ wheel-over distance);
  *  - inside the acceptance circle: radius = how close the planned turn passes the waypoint + L
@@ -60,11 +70,25 @@ export interface RouteOptions {
    * currentCompensation.ts; the ship then settles off the leg). Default true.
    */
   readonly currentCompensation?: boolean;
+  /**
+   * true: from the wheel-over the turn is steered along its planned track — the reference heading
+   * is the planned course where the ship is on the track, less a pull back onto it over
+   * TURN_PULL_LENGTHS ship lengths (closed loop on position, so a hull that drifts out of the
+   * turn or loses speed in it still ends on the new leg) — instead of the reference turn steered
+   * open loop. Still water only (in a current the turn is steered as before). Default false.
+   */
+  readonly trackTurns?: boolean;
 }
 
 export const LOOKAHEAD_RADII = 1.5;
 /** The turn ends (LOS resumes) when the heading is this close to the new leg's course, rad. */
 export const TURN_END_RAD = (3 * Math.PI) / 180;
+/**
+ * A turn steered along its planned track pulls the ship back onto it over this many ship lengths
+ * (a shorter pull than LOS's look-ahead: the turn is short, and a sluggish ship must be on its
+ * track when LOS takes over).
+ */
+export const TURN_PULL_LENGTHS = 2;
 /** Legs shorter than this are skipped (a waypoint on top of the previous one). */
 const MIN_LEG_M = 1;
 
@@ -75,6 +99,22 @@ interface WaypointPlan {
   outRad: number;
   wheelOverM: number;
   acceptanceM: number;
+  /** The planned turn's track (TurnPlan.track), when it is steered along it (trackTurns). */
+  track?: TurnPlan['track'];
+}
+
+/** A turn being steered along its planned track. */
+interface TrackedTurn {
+  readonly plan: WaypointPlan;
+  /** +1 for a turn to starboard, −1 to port. */
+  readonly side: number;
+  /** The planned wheel-over point (the track's origin). */
+  readonly latRad: number;
+  readonly lngRad: number;
+  /** Index of the planned point nearest the ship (it only moves on). */
+  k: number;
+  /** The planned rate of turn there, rad/s (+ to starboard). */
+  rateRadPerS: number;
 }
 
 /** The planned turn through `turnRad` (≥ 0) from the wheel-over point. */
@@ -85,6 +125,11 @@ export interface TurnPlan {
   readonly cutM: number;
   /** Duration of the turn, s. */
   readonly durationS: number;
+  /**
+   * The planned track, one point per pilot period from the wheel-over point: x along the arriving
+   * leg, y to the turn side (m), and the course there (rad, towards the turn side). Still water only.
+   */
+  readonly track?: { readonly x: number[]; readonly y: number[]; readonly course: number[] };
 }
 
 /**
@@ -106,6 +151,7 @@ export function planTurn(
   let y = 0;
   const xs: number[] = [0];
   const ys: number[] = [0];
+  const courses: number[] = [0];
   let t = 0;
   const maxT = 20 * (turnRad / gains.rMax + 1 / gains.omegaRef);
   while (t < maxT && !(Math.abs(turnRad - s.psiRef) < 1e-4 && Math.abs(s.rRef) < 1e-6)) {
@@ -116,6 +162,7 @@ export function planTurn(
     y += speedMps * Math.sin(psiMid) * periodS;
     xs.push(x);
     ys.push(y);
+    courses.push(s.psiRef);
     t += periodS;
   }
   const c = Math.cos(turnRad);
@@ -126,7 +173,7 @@ export function planTurn(
   for (let i = 0; i < xs.length; i++) cut = Math.min(cut, Math.hypot(xs[i] - d, ys[i]));
   // If the turn ends short of the waypoint along the new leg, the ship then sails through it.
   if ((x - d) * c + y * sn < 0) cut = 0;
-  return { wheelOverM: Math.max(0, d), cutM: cut, durationS: t };
+  return { wheelOverM: Math.max(0, d), cutM: cut, durationS: t, track: { x: xs, y: ys, course: courses } };
 }
 
 /**
@@ -193,6 +240,7 @@ export class RouteGuidance {
   turning = false;
   /** Cross-track error to the active leg, m (+ = starboard of it). */
   crossTrackM = 0;
+
   /** Distance to go along the active leg, m. */
   toGoM = NaN;
   /** Waypoint indices in the order they were passed. */
@@ -208,6 +256,11 @@ export class RouteGuidance {
   /** The current at the ship (north, east, m/s) as the pilot last gave it: turns are planned in it. */
   private currentN = 0;
   private currentE = 0;
+  /**
+   * The turn being steered along its planned track (trackTurns), absent otherwise — absent, not
+   * empty, so a checkpoint of a pilot without the option holds what it always held.
+   */
+  private tracked: TrackedTurn | undefined = undefined;
 
   constructor(
     readonly waypoints: readonly Waypoint[],
@@ -219,6 +272,15 @@ export class RouteGuidance {
   ) {
     if (waypoints.length === 0) throw new RangeError('a route needs at least one waypoint');
     this.lookAheadM = options.lookAheadM ?? Math.max(2 * lengthM, LOOKAHEAD_RADII * profile.turnRadiusM);
+  }
+
+  /**
+   * In a turn steered along its planned track (trackTurns): the planned rate of turn where the
+   * ship is, rad/s at the approach speed (+ to starboard); NaN otherwise. The course update()
+   * returns is then the reference heading itself, not a target to plan a turn to.
+   */
+  get turnRateRadPerS(): number {
+    return this.tracked?.rateRadPerS ?? NaN;
   }
 
   /** The current at the ship, m/s (north, east): the next turns are planned with it. Default none. */
@@ -247,9 +309,19 @@ export class RouteGuidance {
       } else {
         this.startLeg(wp.latRad, wp.lngRad, this.active + 1);
         this.turning = true;
+        this.startTurnTrack(plan, wp);
       }
     }
-    if (this.done) return this.holdRad;
+    if (this.done) {
+      this.tracked = undefined;
+      return this.holdRad;
+    }
+    if (this.tracked) {
+      const course = this.trackedCourse(this.tracked, latRad, lngRad);
+      if (!Number.isNaN(course)) return course;
+      this.tracked = undefined;
+      this.turning = false;
+    }
     const s = this.legM - this.toGoM;
     const cosL = Math.cos(this.legRad);
     const sinL = Math.sin(this.legRad);
@@ -262,6 +334,41 @@ export class RouteGuidance {
       this.turning = false;
     }
     return headingRad(latRad, lngRad, this.out[0], this.out[1]);
+  }
+
+  /** A turn with a planned track: steered from the planned wheel-over point, wheelOverM before the waypoint. */
+  private startTurnTrack(plan: WaypointPlan, wp: Waypoint): void {
+    this.tracked = undefined;
+    if (!plan.track) return;
+    const back = plan.inRad + Math.PI;
+    offsetRad(wp.latRad, wp.lngRad, plan.wheelOverM, Math.cos(back), Math.sin(back), this.out2);
+    const side = wrapRadPi(plan.outRad - plan.inRad) >= 0 ? 1 : -1;
+    this.tracked = { plan, side, latRad: this.out2[0], lngRad: this.out2[1], k: 0, rateRadPerS: NaN };
+  }
+
+  /**
+   * The reference heading in a turn along its planned track: the planned course at the ship's
+   * nearest planned point, less a pull back onto the track; NaN once the planned turn is within
+   * TURN_END of its end (LOS on the new leg takes over, as after the reference turn).
+   */
+  private trackedCourse(t: TrackedTurn, latRad: number, lngRad: number): number {
+    const track = t.plan.track!;
+    // The ship in the turn's frame: x along the arriving leg from the wheel-over point, y to the turn side.
+    const d = distanceRad(t.latRad, t.lngRad, latRad, lngRad);
+    const b = headingRad(t.latRad, t.lngRad, latRad, lngRad) - t.plan.inRad;
+    const x = d * Math.cos(b);
+    const y = t.side * d * Math.sin(b);
+    const n = track.x.length;
+    const dist2 = (i: number) => (track.x[i] - x) ** 2 + (track.y[i] - y) ** 2;
+    let k = t.k;
+    while (k + 1 < n && dist2(k + 1) <= dist2(k)) k++;
+    t.k = k;
+    if (k + 1 >= n || track.course[n - 1] - track.course[k] < TURN_END_RAD) return NaN;
+    const c = track.course[k];
+    // Inside the planned track (towards the turn side) is positive: steer less into the turn.
+    const inside = -(x - track.x[k]) * Math.sin(c) + (y - track.y[k]) * Math.cos(c);
+    t.rateRadPerS = (t.side * (track.course[k + 1] - c)) / this.periodS;
+    return t.plan.inRad + t.side * (c - Math.atan2(inside, TURN_PULL_LENGTHS * this.lengthM));
   }
 
   private startLeg(latRad: number, lngRad: number, active: number): void {
@@ -298,6 +405,8 @@ export class RouteGuidance {
       outRad,
       wheelOverM: this.options.wheelOver === false ? 0 : t.wheelOverM,
       acceptanceM: this.options.acceptanceRadiusM ?? t.cutM + L,
+      track:
+        this.options.trackTurns === true && this.options.wheelOver !== false && !frame ? t.track : undefined,
     };
   }
 
