@@ -88,12 +88,15 @@ const shipArb = fc.record({
   ),
   pilot: fc.constantFrom('none', 'heading', 'route'),
   pilotDeg: fc.integer({ min: 0, max: 359 }),
-  // Route waypoints a few hundred metres ahead, so legs are passed inside the run.
+  // Route waypoints a few hundred metres ahead, so legs are passed inside the run (none at the
+  // start: a route whose only waypoint is the start is refused, scenarioRules.ts).
   legs: fc.array(
-    fc.record({
-      dN: fc.double({ min: -0.006, max: 0.006, noNaN: true }),
-      dE: fc.double({ min: -0.006, max: 0.006, noNaN: true }),
-    }),
+    fc
+      .record({
+        dN: fc.double({ min: -0.006, max: 0.006, noNaN: true }),
+        dE: fc.double({ min: -0.006, max: 0.006, noNaN: true }),
+      })
+      .filter((l) => Math.hypot(l.dN, l.dE) > 1e-4),
     {
       minLength: 1,
       maxLength: 3,
