@@ -118,5 +118,8 @@ test("an earlier build's one stored session is restored by the first tab opened 
   });
   expect(await shipNames(b)).toEqual(['B1', 'B2']);
   expect(await b.evaluate(() => localStorage.getItem('mts.session.v1'))).toBeNull();
+  // its first checkpoint written under this page's key before the reload (a reload just after a
+  // restore can name a checkpoint whose write the unload cut short, a race of its own)
+  await runSaved(b, tS);
   expect(await reloadRestored(b)).toEqual(['B1', 'B2']);
 });
