@@ -61,7 +61,11 @@ abstract class PilotBase implements ShipPilot {
     this.countdown = this.stepsPerUpdate - 1;
     const y = world.state(index);
     const psi = y[IDX_PSI];
-    const target = this.target(world, index, psi);
+    let target = this.target(world, index, psi);
+    // Collision avoidance (sim/world/systems/avoidance.ts) may give a course over ground to steer
+    // instead; the route's guidance above still runs, so her progress along it is kept for the re-join.
+    const avoid = world.avoidanceCourseRad(index);
+    if (avoid === avoid) target = psi + wrapRadPi(headingToMakeGood(world, index, avoid) - psi);
     const cmd = this.controller.update(this.periodS, target, psi, y[IDX_R]);
     // Quantised, then clamped so the world stores exactly q (no re-issue every update at the limit).
     const max = this.controller.gains.maxRudderRad;
@@ -69,6 +73,16 @@ abstract class PilotBase implements ShipPilot {
     // Compared with the command in force, so the pilot re-asserts itself after any other source.
     if (q !== world.rudderCommandRad(index)) world.setRudderCommand(index, q);
   }
+}
+
+/** Scratch for the current at a ship (module-level: a pilot's own fields go into checkpoints). */
+const currentScratch = new Float64Array(2);
+
+/** The heading that makes good `courseRad` over the ground: the course itself in still water. */
+function headingToMakeGood(world: World, index: number, courseRad: number): number {
+  if (!world.currentAt(index, currentScratch)) return courseRad;
+  const u = world.speedThroughWaterMps(index);
+  return headingForCourse(courseRad, u, currentScratch[0], currentScratch[1]);
 }
 
 /** Heading hold: steers to a fixed heading. */
@@ -83,6 +97,11 @@ export class HeadingPilot extends PilotBase {
   }
 
   protected target(): number {
+    return this.headingRad;
+  }
+
+  /** The ordered heading (what avoidance deviates from and returns to). */
+  get orderedHeadingRad(): number {
     return this.headingRad;
   }
 
@@ -131,6 +150,11 @@ export class RoutePilot extends PilotBase {
     this.guidance.setCurrent(c[0], c[1]);
     const course = this.guidance.update(p.latRad, p.lngRad, psiRad + wrapRadPi(cog - psiRad));
     this.lastTarget = psiRad + wrapRadPi(headingForCourse(course, u, c[0], c[1]) - psiRad);
+    return this.lastTarget;
+  }
+
+  /** The heading the route asks for at the last update (NaN before the first), whatever avoidance steers. */
+  get orderedHeadingRad(): number {
     return this.lastTarget;
   }
 

@@ -13,8 +13,9 @@ export interface StepSystems {
   /** The autopilots: each commands its ship through the world, before any ship moves. */
   readonly pilots: StepSystem;
   /**
-   * What steers after the pilots and may override them: collision avoidance, when there is one
-   * (none yet: null). It sees every pilot's command of this step and commands the same way.
+   * What steers after the pilots and may override them: collision avoidance (null: none). It sees
+   * every pilot's command of this step; the course it decides is steered by the pilots from the
+   * next pilot update (World.avoidanceCourseRad), a speed reduction is an engine order.
    */
   readonly avoidance: StepSystem | null;
   /** The current at each ship and the wind now, for the kernels and drift (steady over the step). */

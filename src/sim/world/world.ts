@@ -8,10 +8,10 @@
  *   - the store (world/store.ts): columns per ship (sim/shipColumns.ts: position, rudder angle and
  *     command, limits, Nomoto K/T/U, propeller revolutions, current at the ship …), each ship's
  *     state vector (what `state(i)` returns, live), its spec, model, command channels and pilot;
- *   - the step (world/system.ts STEP_ORDER, one file each in world/systems/): pilots, the place of
- *     avoidance (none yet), ambient (current at each ship, wind now), the Nomoto batch kernel, the
- *     generic RK4 kernel of every other model, propeller revolutions, drift, position on the
- *     sphere, then the scheduled commands due by the step's end;
+ *   - the step (world/system.ts STEP_ORDER, one file each in world/systems/): pilots, collision
+ *     avoidance (ships with a lookout, at the check interval), ambient (current at each ship, wind
+ *     now), the Nomoto batch kernel, the generic RK4 kernel of every other model, propeller
+ *     revolutions, drift, position on the sphere, then the scheduled commands due by the step's end;
  *   - the API below: ships, commands, pilots, state and snapshots, checkpoints (world/state.ts).
  * Any command source — keyboard, schedule, an autopilot — writes the command column; the kernels
  * read it at the start of each step. On the default geodesy path nothing is allocated per step.
@@ -49,9 +49,15 @@ import { PropellerRevsSystem } from './systems/propellerRevs';
 import { DriftSystem } from './systems/drift';
 import { PositionSystem } from './systems/position';
 import { applyDueCommands, SchedulesSystem } from './systems/schedules';
+import { AvoidanceSystem, type AvoidanceEvent } from './systems/avoidance';
+import type { AvoidanceSettings } from '../avoidance/settings';
+import type { AvoidanceState } from '../avoidance/avoidanceState';
+import type { Coastline } from '../avoidance/coastline';
+import type { AvoidanceShips } from './systems/avoidanceShips';
 
 export type { WorldColumns } from '../worldColumns';
 export type { StepPilot } from './systems/pilots';
+export type { AvoidanceEvent, AvoidanceEventName } from './systems/avoidance';
 export type { WorldState } from './state';
 
 export const DEFAULT_DT_S = 0.05;
@@ -89,6 +95,7 @@ export class World {
   private readonly wind: WindField | null;
   private readonly vec = new Float64Array(2);
   private readonly modelKernel: ModelKernelSystem;
+  private readonly avoidanceSystem: AvoidanceSystem;
   /** The step's systems, in STEP_ORDER. */
   private readonly systems: readonly StepSystem[];
   private readonly ownColumns = createWorldColumns();
@@ -103,9 +110,10 @@ export class World {
     this.wind = options.environment?.wind ?? null;
     const store = this.store;
     this.modelKernel = new ModelKernelSystem(store, this.wind !== null || this.current !== null);
+    this.avoidanceSystem = new AvoidanceSystem(store, this);
     this.systems = inStepOrder({
       pilots: new PilotsSystem(store, this),
-      avoidance: null,
+      avoidance: this.avoidanceSystem,
       ambient: new AmbientSystem(store, this.current, this.wind),
       nomotoKernel: new NomotoKernelSystem(store),
       modelKernel: this.modelKernel,
@@ -194,6 +202,55 @@ export class World {
 
   autopilot(index: number): StepPilot | null {
     return this.store.pilots[index] ?? null;
+  }
+
+  /**
+   * Collision avoidance for ship `index` (sim/world/systems/avoidance.ts): her settings, or null
+   * for none (the default). She acts only while a pilot steers her; she is a target for all others.
+   */
+  setAvoidance(index: number, settings: AvoidanceSettings | null): void {
+    this.check(index);
+    this.avoidanceSystem.setShip(index, settings);
+  }
+
+  avoidance(index: number): AvoidanceSettings | null {
+    this.check(index);
+    return this.avoidanceSystem.ships.settings[index] ?? null;
+  }
+
+  /** The lookout's interval, s (the encounter monitor's checkEveryS; default 1); on whole steps. */
+  setAvoidanceCheckEveryS(s: number): void {
+    this.avoidanceSystem.setCheckEveryS(s);
+  }
+
+  /** The coastline the avoidance search keeps clear of (the grounding check's); null: open sea. */
+  setAvoidanceCoastline(coast: Coastline | null): void {
+    this.avoidanceSystem.coast = coast;
+  }
+
+  /** The course over ground avoidance has ship `index` steer now, rad; NaN while she follows her orders. */
+  avoidanceCourseRad(index: number): number {
+    return this.avoidanceSystem.courseRad(index);
+  }
+
+  /**
+   * The avoidance state of every ship, live (AvoidanceState: mode, situation, the ship she acts
+   * for, her course and speed): read it, do not write it. Row i is ship i once the world stepped.
+   */
+  avoidanceState(): Readonly<AvoidanceState> {
+    this.avoidanceSystem.resize();
+    return this.avoidanceSystem.state;
+  }
+
+  /** The avoidance columns a checkpoint walks (sim/packed/); live. */
+  avoidanceParts(): { readonly ships: AvoidanceShips; readonly state: AvoidanceState } {
+    this.avoidanceSystem.resize();
+    return this.avoidanceSystem;
+  }
+
+  /** Every avoidance decision so far, in order (the events CSV's avoidance rows). */
+  avoidanceLog(): readonly AvoidanceEvent[] {
+    return this.avoidanceSystem.log;
   }
 
   /** This world's state as copies (see WorldState); with the command histories unless told not to. */

@@ -9,6 +9,11 @@ import type { World } from '../world';
  */
 export interface StepPilot {
   beforeStep(world: World, index: number): void;
+  /**
+   * The heading her orders or route ask for now, rad (NaN before she has steered): what collision
+   * avoidance deviates from and returns to. A pilot without it is not steered by avoidance.
+   */
+  readonly orderedHeadingRad?: number;
 }
 
 export class PilotsSystem implements StepSystem {
