@@ -46,9 +46,15 @@ export function drivenVlccFile(hours: number, name: string) {
 
 /**
  * An own ship (the VLCC, heading east off Singapore; `own` adds or replaces its fields) and
- * `count` generated traffic ships (seed 1), each on a route pilot along a lane to the east.
+ * `count` generated traffic ships (seed 1), each on a route pilot along a lane to the east;
+ * `avoidance` is the traffic's (default "none": ships on steady routes, whose pilots give no
+ * rudder commands).
  */
-export function trafficFleetFile(count: number, own: Record<string, unknown> = {}) {
+export function trafficFleetFile(
+  count: number,
+  own: Record<string, unknown> = {},
+  avoidance: unknown = 'none',
+) {
   return {
     version: 1,
     name: 'traffic',
@@ -60,6 +66,7 @@ export function trafficFleetFile(count: number, own: Record<string, unknown> = {
       lane: { from: { latDeg: 1.5, lngDeg: 104.5 }, to: { latDeg: 1.9, lngDeg: 106 }, widthM: 30000 },
       speedKn: { min: 8, max: 16 },
       lengthM: { min: 80, max: 300 },
+      avoidance,
     },
   };
 }

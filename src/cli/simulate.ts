@@ -1,7 +1,7 @@
 /**
  * Headless runner: `npm run -s simulate -- SCENARIO.json [--out track.csv] [--every 1] [--duration S]
  * [--events events.csv] [--allow-long]` writes the track CSV (stdout without --out) and, with --events,
- * the traffic events (CPA alarms, collisions, groundings; io/eventsCsv.ts). The bundled coastline
+ * the traffic events (CPA alarms, collisions, groundings, avoidance decisions; io/eventsCsv.ts). The bundled coastline
  * (land-10m) is always loaded: a ship starting on land is refused, groundings are detected.
  * The track is streamed as it runs, so memory stays flat however
  * long the run. A run above MAX_SHIP_STEPS is refused with the numbers unless --allow-long; a run
@@ -10,7 +10,7 @@
  * exit code 2 and nothing is written. Outputs never destroy what is at their path (outputFile.ts: the
  * input or the other output is refused, a FIFO or device is written through). Same sim/ code as the page.
  */
-import { eventsCsv } from '../io/eventsCsv';
+import { eventsCsv, mergedEvents } from '../io/eventsCsv';
 import { TrackCsvRun, stepsPerRow } from '../io/trackCsv';
 import { EncounterMonitor } from '../sim/traffic/encounters';
 import { runSizeIssue, shipSteps } from '../io/runSize';
@@ -149,7 +149,7 @@ async function main(argv: readonly string[]): Promise<number> {
     if (monitor && eventsTarget)
       writeOutput(
         eventsTarget,
-        eventsCsv(monitor.log, (i) => run.world.spec(i).name),
+        eventsCsv(mergedEvents(monitor.log, run.world.avoidanceLog()), (i) => run.world.spec(i).name),
       );
     await out?.commit();
     return 0;

@@ -15,6 +15,9 @@ import { WindField } from '../sim/environment/wind';
 import type { EngineOrder } from '../sim/models/engine';
 import { attachAutopilot, type AutopilotConfig } from '../sim/autopilot/index';
 import type { LandIndex } from '../sim/traffic/landIndex';
+import { DEFAULT_ENCOUNTERS } from '../sim/traffic/encounters';
+import { landIndexCoastline } from '../sim/avoidance/coastline';
+import { toAvoidanceSettings } from './avoidanceSchema';
 import { environmentSchema, scenarioSchema, type Scenario, type ScenarioShip } from './scenarioSchema';
 import { TrafficError, generatedShips, scenarioShips, shipsOnLand } from './trafficScenario';
 import { jsonPrecheckIssue } from './jsonPrecheck';
@@ -296,6 +299,13 @@ export function buildWorld(scenario: Scenario, options: BuildOptions = {}): Worl
   ships.forEach((s, i) => {
     const path = i < scenario.ships.length ? `ships[${i}].autopilot` : `traffic (ship ${i})`;
     if (s.autopilot) attachScenarioAutopilot(world, i, s.autopilot, path);
+  });
+  // Collision avoidance: at the encounter monitor's interval, clear of the grounding check's coastline.
+  world.setAvoidanceCheckEveryS(scenario.encounters?.checkEveryS ?? DEFAULT_ENCOUNTERS.checkEveryS);
+  if (land) world.setAvoidanceCoastline(landIndexCoastline(land));
+  ships.forEach((s, i) => {
+    const a = toAvoidanceSettings(s.avoidance, 'none');
+    if (a) world.setAvoidance(i, a);
   });
   return world;
 }

@@ -12,6 +12,7 @@ import { DEFAULT_DT_S } from '../sim/world/world';
 import { DEFAULT_MAX_RUDDER_DEG } from '../sim/models/rudder';
 import { RUDDER_LIMIT_CAP_DEG } from './scenarioLimits';
 import { encountersSchema, trafficSchema } from './trafficSchema';
+import { avoidanceSchema } from './avoidanceSchema';
 
 const finite = (what = 'must be a finite number') => z.number({ error: what }).refine(Number.isFinite, what);
 const positive = (max: number, unit: string) =>
@@ -264,6 +265,8 @@ export const shipSchema = z
     rudderCommands: boundedArray(rudderCommandSchema, {}).default([]),
     engineCommands: z.array(engineCommandSchema).optional(),
     autopilot: autopilotSchema.optional(),
+    /** Collision avoidance while a pilot steers her (avoidanceSchema.ts); absent: "none". */
+    avoidance: avoidanceSchema.optional(),
   })
   .strict();
 

@@ -12,6 +12,7 @@ import { ParameterError } from '../sim/validation';
 import { degToRad, knToMps, mpsToKn, radToDeg } from '../units/units';
 import type { Scenario, ScenarioShip } from './scenarioSchema';
 import type { TrafficInput } from './trafficSchema';
+import { TRAFFIC_AVOIDANCE_DEFAULT, type AvoidanceInput } from './avoidanceSchema';
 
 /** A ScenarioShip plus the traffic fields (role, autopilot) the generator writes. */
 export type GeneratedScenarioShip = ScenarioShip & {
@@ -62,7 +63,7 @@ export function trafficSpec(t: TrafficInput): TrafficSpec {
   };
 }
 
-function toScenarioShip(g: GeneratedShip): GeneratedScenarioShip {
+function toScenarioShip(g: GeneratedShip, avoidance: AvoidanceInput): GeneratedScenarioShip {
   return {
     name: g.name,
     role: 'traffic',
@@ -81,6 +82,7 @@ function toScenarioShip(g: GeneratedShip): GeneratedScenarioShip {
       mode: 'route',
       waypoints: g.waypoints.map((w) => ({ latDeg: radToDeg(w.latRad), lngDeg: radToDeg(w.lngRad) })),
     },
+    avoidance,
   };
 }
 
@@ -89,7 +91,8 @@ export function generatedShips(scenario: Scenario, land: LandIndex | null = null
   const t = scenario.traffic;
   if (!t) return [];
   try {
-    return generateTraffic(trafficSpec(t), land).map(toScenarioShip);
+    const avoidance = t.avoidance ?? TRAFFIC_AVOIDANCE_DEFAULT;
+    return generateTraffic(trafficSpec(t), land).map((g) => toScenarioShip(g, avoidance));
   } catch (e) {
     if (e instanceof ParameterError) {
       // the generator names its own fields; the file's are the same but for the region

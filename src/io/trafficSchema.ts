@@ -8,13 +8,15 @@
  *                "area": { "south": 1.1, "west": 103.6, "north": 1.4, "east": 104.2 }      (degrees)
  *              | "lane": { "from": { "latDeg", "lngDeg" }, "to": { … }, "widthM": 4000, "oneWay": false },
  *                optional ranges { "min", "max" }: "lengthM", "lengthToBreadth", "speedKn", "kPrime", "tPrime",
- *                "model": "nomoto" | "mmg" (KVLCC2 preset), "rudder": { "rateDegPerS", "maxDeg" }, "namePrefix" }
+ *                "model": "nomoto" | "mmg" (KVLCC2 preset), "rudder": { "rateDegPerS", "maxDeg" }, "namePrefix",
+ *                "avoidance": "none" | { "rules": "colreg", … } (default { "rules": "colreg" }) }
  *   "encounters": { "cpaAlarmM": 1852, "tcpaAlarmS": 720, "checkEveryS": 1 }
  */
 import './zodSetup'; // before any schema: no eval (CSP)
 import { z } from 'zod';
 import { RUDDER_LIMIT_CAP_DEG } from './scenarioLimits';
 import * as L from './scenarioLimits';
+import { avoidanceSchema } from './avoidanceSchema';
 
 const finite = (what = 'must be a finite number') => z.number({ error: what }).refine(Number.isFinite, what);
 const between = (lo: number, hi: number, unit = '') =>
@@ -70,6 +72,8 @@ export const trafficSchema = z
       .strict()
       .optional(),
     namePrefix: z.string().min(1, 'must not be empty').optional(),
+    /** The generated ships' collision avoidance (avoidanceSchema.ts); absent: { "rules": "colreg" }. */
+    avoidance: avoidanceSchema.optional(),
   })
   .strict()
   .refine((t) => (t.area === undefined) !== (t.lane === undefined), {

@@ -3,7 +3,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { basename, join } from 'node:path';
 import { loadScenario } from '../../src/io/scenario';
 import { runTrackCsv } from '../../src/io/trackCsv';
-import { eventsCsv } from '../../src/io/eventsCsv';
+import { eventsCsv, mergedEvents } from '../../src/io/eventsCsv';
 import { landIndex10m } from '../../src/cli/landIndexNode';
 import { EncounterMonitor } from '../../src/sim/traffic/encounters';
 
@@ -52,5 +52,5 @@ export function goldenEventsCsv(example: string): string {
     land,
     afterStep: (w) => monitor.afterStep(w),
   });
-  return eventsCsv(monitor.log, (i) => world.spec(i).name);
+  return eventsCsv(mergedEvents(monitor.log, world.avoidanceLog()), (i) => world.spec(i).name);
 }

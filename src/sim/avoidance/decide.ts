@@ -305,8 +305,10 @@ export class AvoidanceDecider {
             course = baseCourseRad + side * step * ALTERATION_STEP_RAD;
             const vN = speed * Math.cos(course);
             const vE = speed * Math.sin(course);
+            // Exact only while it can matter: below both `need` and the best so far it neither clears nor improves.
+            const m = this.minCpa(pic, s, vN, vE, Math.min(need, bestMin));
+            if (!(m >= need || m > bestMin)) continue;
             if (speed > 0 && coast !== null && this.meetsLand(pic, s, coast, vN, vE)) continue;
-            const m = this.minCpa(pic, s, vN, vE);
             if (m > bestMin) {
               bestMin = m;
               bestCourse = course;
@@ -355,12 +357,24 @@ export class AvoidanceDecider {
     return this.ct[0] < s.safeCpaM && this.ct[1] > 0 && this.ct[1] <= s.horizonS;
   }
 
-  /** Least of cpaWith over the targets at velocity (vN, vE); Infinity if none closes. */
-  private minCpa(pic: LookoutPicture, s: AvoidanceSettings, vN: number, vE: number): number {
+  /**
+   * Least of cpaWith over the targets at velocity (vN, vE); Infinity if none closes. Stops as soon
+   * as it falls below `floor` (then only "below floor" is known).
+   */
+  private minCpa(
+    pic: LookoutPicture,
+    s: AvoidanceSettings,
+    vN: number,
+    vE: number,
+    floor = -Infinity,
+  ): number {
     let m = Infinity;
     for (let k = 0; k < pic.count; k++) {
       const c = this.cpaWith(pic, s, k, vN, vE);
-      if (c < m) m = c;
+      if (c < m) {
+        m = c;
+        if (m < floor) return m;
+      }
     }
     return m;
   }

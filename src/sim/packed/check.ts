@@ -7,6 +7,7 @@ import { SHIP_COLUMN_NAMES } from '../shipColumns';
 import { CheckpointError } from './checkpointError';
 import { PACKED_CHECKPOINT_VERSION, type PackedCheckpoint } from './layout';
 import { isPlain } from './plainData';
+import { checkAvoidance } from './avoidancePack';
 
 /** `raw` as a PackedCheckpoint once checked; throws CheckpointError naming the field. */
 export function checkPacked(raw: unknown): PackedCheckpoint {
@@ -72,5 +73,6 @@ export function checkPacked(raw: unknown): PackedCheckpoint {
     if (s < -1 || s >= shapeCount) fail('pilots.shapeOf', 'names a shape that is not there');
   const values = f64(pr.values, 'pilots.values');
   offsets(pr.offsets, 'pilots.offsets', n, values.length);
+  if (r.avoidance !== undefined) checkAvoidance(r.avoidance, n);
   return raw as unknown as PackedCheckpoint;
 }

@@ -10,8 +10,11 @@
  *   - pilots: each pilot as its config and every own data field, walked generically (a field
  *     added to a pilot later is kept too): the numbers go to `values` (booleans as 0/1), the
  *     structure — keys, kinds, strings — is a token list shared by every pilot of the same shape (`shapes`; ships of one kind share one), `shapeOf` says which
- *     (−1: no pilot).
+ *     (−1: no pilot);
+ *   - avoidance (optional, avoidancePack.ts): each ship's settings and the decider's state.
  */
+
+import type { PackedAvoidance } from './avoidancePack';
 
 export const PACKED_CHECKPOINT_VERSION = 2;
 
@@ -50,6 +53,8 @@ export interface PackedCheckpoint {
   readonly modelRevPerS: Float64Array;
   readonly history?: PackedHistory;
   readonly pilots: PackedPilots;
+  /** Collision avoidance (avoidancePack.ts); absent where no ship keeps a lookout. */
+  readonly avoidance?: PackedAvoidance;
 }
 
 /** Its size in bytes (the typed arrays'; what storage holds, give or take the shapes). */
@@ -64,6 +69,7 @@ export function packedByteLength(p: PackedCheckpoint): number {
     p.pilots.shapeOf.byteLength +
     p.pilots.offsets.byteLength +
     p.pilots.values.byteLength;
+  if (p.avoidance) b += p.avoidance.ships.byteLength + p.avoidance.state.byteLength;
   if (h)
     b +=
       h.rudderOffsets.byteLength +

@@ -5,6 +5,7 @@ import type { World } from '../world/world';
 import { CheckpointError } from './checkpointError';
 import { PACKED_CHECKPOINT_VERSION, type PackedCheckpoint, type PackedHistory } from './layout';
 import { packPilots } from './pilotPack';
+import { packAvoidance } from './avoidancePack';
 
 const orderIndex = new Map<string, number>(ENGINE_ORDERS.map((o, i) => [o, i]));
 
@@ -31,6 +32,7 @@ export function packCheckpoint(world: World, options: { readonly history?: boole
   for (let i = 0; i < n; i++) states.set(s.states[i], stateOffsets[i]);
   const engineOrders = new Uint8Array(n);
   for (let i = 0; i < n; i++) engineOrders[i] = orderCode(s.engineOrders[i]);
+  const avoidance = packAvoidance(world);
   return {
     version: PACKED_CHECKPOINT_VERSION,
     dtS: s.dtS,
@@ -44,6 +46,7 @@ export function packCheckpoint(world: World, options: { readonly history?: boole
     modelRevPerS: s.modelRevPerS,
     ...((options.history ?? true) ? { history: packHistory(world) } : {}),
     pilots: packPilots(world),
+    ...(avoidance ? { avoidance } : {}),
   };
 }
 

@@ -1,7 +1,7 @@
 /**
  * Restoring a packed checkpoint into a world built from the scenario it was taken from (or from its
  * recorded form): the world's state (World.importState), then each ship's pilot as it was — a new
- * one of the same kind with every stored field written back — or none. Everything is checked and
+ * one of the same kind with every stored field written back — or none, then collision avoidance. Everything is checked and
  * unpacked before the world is touched, so a bad checkpoint leaves the world as it was.
  */
 import type { World } from '../world/world';
@@ -9,6 +9,7 @@ import { CheckpointError } from './checkpointError';
 import { buildPilot } from './pilotConfig';
 import { restoreFields } from './plainData';
 import { unpackCheckpoint } from './unpack';
+import { restoreAvoidance } from './avoidancePack';
 
 /** Puts `world` into the state of `packed` (it may come from storage); throws CheckpointError naming what is wrong. */
 export function restoreCheckpoint(world: World, packed: unknown): void {
@@ -27,4 +28,5 @@ export function restoreCheckpoint(world: World, packed: unknown): void {
     restoreFields(pilot as unknown as Record<string, unknown>, p.fields);
     world.setAutopilot(i, pilot);
   });
+  restoreAvoidance(world, cp.avoidance);
 }

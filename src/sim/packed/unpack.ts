@@ -6,11 +6,14 @@ import type { WorldState } from '../world/world';
 import { checkPacked } from './check';
 import type { PilotCheckpoint } from './pilotConfig';
 import { unpackPilot } from './pilotUnpack';
+import type { PackedAvoidance } from './avoidancePack';
 
 /** A checkpoint unpacked: the world's state, and per ship its pilot or null. */
 export interface UnpackedCheckpoint {
   readonly world: WorldState;
   readonly pilots: readonly (PilotCheckpoint | null)[];
+  /** Collision avoidance; undefined: none. */
+  readonly avoidance?: PackedAvoidance;
 }
 
 /**
@@ -55,5 +58,6 @@ export function unpackCheckpoint(raw: unknown): UnpackedCheckpoint {
     modelRevPerS: p.modelRevPerS.slice(),
     ...(history ? { history } : {}),
   };
-  return { world, pilots };
+  const avoidance = p.avoidance && { ships: p.avoidance.ships.slice(), state: p.avoidance.state.slice() };
+  return { world, pilots, ...(avoidance ? { avoidance } : {}) };
 }

@@ -17,7 +17,7 @@
 import { AvoidanceDecider, AvoidanceDecision, ACTION_STEER } from '../../avoidance/decide';
 import { AvoidanceState, MODE_MANOEUVRING, MODE_NONE } from '../../avoidance/avoidanceState';
 import type { Coastline } from '../../avoidance/coastline';
-import { AVOIDANCE_EVENT_NAMES, EVENT_NONE } from '../../avoidance/events';
+import { AVOIDANCE_EVENT_NAMES, EVENT_NONE, EVENT_RESUME } from '../../avoidance/events';
 import { LookoutPicture } from '../../avoidance/picture';
 import type { AvoidanceSettings } from '../../avoidance/settings';
 import { courseOverGround } from '../../autopilot/currentCompensation';
@@ -169,10 +169,13 @@ export class AvoidanceSystem implements StepSystem {
     const a = this.start[i];
     pic.fill(i, kin, this.adj.subarray(a, this.start[i + 1]), this.start[i + 1] - a);
     const d = this.decision;
+    const wasFor = st.mode[i] === MODE_MANOEUVRING ? st.forShip[i] : -1;
     this.decider.decide(i, pic, baseCourse, sh.baseSpeedMps[i], tS, s, st, this.coast, d);
     if (d.action === ACTION_STEER) this.giveSpeed(i, d.speedMps);
     else this.restoreOrder(i);
-    if (d.event !== EVENT_NONE) {
+    // A new plan for the ship she already acts for is the same manoeuvre amended: one row per
+    // manoeuvre (and its resume), not one per amendment.
+    if (d.event !== EVENT_NONE && (d.event === EVENT_RESUME || d.other !== wasFor)) {
       this.log.push({
         tS,
         kind: AVOIDANCE_EVENT_NAMES[d.event] as AvoidanceEventName,
