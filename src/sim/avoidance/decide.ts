@@ -120,7 +120,9 @@ export class AvoidanceDecider {
 
     if (mode === MODE_MANOEUVRING) {
       const k = pic.indexOf(state.forShip[row]);
-      const past = k < 0 || (this.tcpa[k] < 0 && rangeRate(pic, k) > 0);
+      // Past: the CPA is behind her and the range opens — or, on nearly the other's course and
+      // speed, the CPA has moved beyond the horizon (she would keep station on her for ever).
+      const past = k < 0 || (this.tcpa[k] < 0 && rangeRate(pic, k) > 0) || this.tcpa[k] > s.horizonS;
       if (past && !this.anyRisk(pic, s, baseN, baseE)) {
         out.event = EVENT_RESUME;
         out.other = state.forShip[row];
