@@ -94,7 +94,8 @@ describe('avoidance in the world step', () => {
     const a = run(wa, 2000);
     const decisions = (w: typeof wa) => w.avoidanceLog().map((e) => `${e.tS} ${e.kind} ${e.ship}`);
     for (const [lat, lng, turn] of [
-      [50, -179.9, 137],
+      [50, 180, 45], // meeting on the antimeridian: one ship on either side of it
+      [60, -3, 137],
       [-33, 18, 250],
     ]) {
       const wb = encounterWorld(CROSSING, lat, lng, turn);
