@@ -9,6 +9,7 @@ import { benchChartRedraw, benchRingBuffer } from './charts';
 import { benchAutopilot } from './autopilot';
 import { benchEncounters } from './encounters';
 import { benchCheckpoint } from './checkpoint';
+import { benchAvoidance } from './avoidance';
 
 const rows: BenchRow[] = [
   ...benchNomoto(),
@@ -18,6 +19,7 @@ const rows: BenchRow[] = [
   ...benchAutopilot(),
   ...benchEncounters(),
   ...benchCheckpoint(),
+  ...benchAvoidance(),
 ];
 
 if (process.argv.includes('--json')) {
