@@ -7,3 +7,4 @@ export * from './picture';
 export * from './coastline';
 export * from './decide';
 export * from './lookout';
+export * from './actionText';
