@@ -50,6 +50,9 @@ const FLEET = {
     lane: { from: { latDeg: 15.0, lngDeg: 88.0 }, to: { latDeg: 15.4, lngDeg: 89.0 }, widthM: 30000 },
     speedKn: { min: 8, max: 16 },
     lengthM: { min: 80, max: 300 },
+    // Ships on their routes, as this test was made for: 5 000 lookouts in a 30 km lane cost the
+    // page far more than its frame budget (bench: avoidance ~26× the step at 1 000 ships).
+    avoidance: 'none',
   },
 };
 
