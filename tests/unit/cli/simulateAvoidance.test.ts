@@ -15,8 +15,9 @@ describe('simulate --events with avoidance', () => {
       const track = join(dir, 'track.csv');
       const events = join(dir, 'events.csv');
       const r = spawnSync(
-        'npx',
+        process.execPath,
         [
+          '--import',
           'tsx',
           'src/cli/simulate.ts',
           'examples/avoidance-crossing.json',
