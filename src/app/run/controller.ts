@@ -44,6 +44,7 @@ import {
 import type { World } from '../../sim/world/world';
 import type { LatLngDeg } from '../../geo/geodesy';
 import type { LandIndex } from '../../sim/traffic/landIndex';
+import { landIndexCoastline } from '../../sim/avoidance/coastline';
 import type { WorldSnapshot } from '../../sim/ship';
 import { FrameRecord } from '../../sim/frame/frameRecord';
 import type { MutableTrack } from '../../sim/trials/index';
@@ -325,14 +326,26 @@ export class Controller implements SimCommands {
 
   // ---- the run ----------------------------------------------------------------------------------
 
+  private landNow: LandIndex | null = null;
+
+  /**
+   * The coastline (the encounter worker's index, once built): generated traffic on it is the CLI's
+   * ships, and the ships that keep a lookout steer clear of it as they do in the CLI.
+   */
+  get land(): LandIndex | null {
+    return this.landNow;
+  }
+
+  set land(land: LandIndex | null) {
+    this.landNow = land;
+    if (land && this.world) this.world.setAvoidanceCoastline(landIndexCoastline(land));
+  }
+
   /**
    * A loaded scenario (validated): Start will replay it exactly — its ship 0 (shown in the form by
    * the caller) keeps the file's schedule after t = 0, rudder limit, name and role, the run the
    * file's dtS; the other ships are queued as they are.
    */
-  /** The coastline for generated traffic (the encounter worker's index, once built): the CLI's ships. */
-  land: LandIndex | null = null;
-
   useScenario(s: Scenario): void {
     this.template = { ship: s.ships[0], dtS: s.dtS, encounters: s.encounters };
     this.environment.set(s.environment);
@@ -424,6 +437,8 @@ export class Controller implements SimCommands {
     const world = restore
       ? restoredWorld(restore, scenario, stepCount, { geodesy: map.geodesy })
       : buildWorld(scenario, { geodesy: map.geodesy });
+    // Built without the land index (the page checks starts on land on its own); the lookout's coastline is the CLI's.
+    if (this.landNow) world.setAvoidanceCoastline(landIndexCoastline(this.landNow));
     // the CLI's columns: sog_kn,cog_deg once the scenario has an environment (io/trackCsv.ts)
     this.recording.start(world, scenario.environment !== undefined);
     const runScenario = restore?.scenario ?? scenario;

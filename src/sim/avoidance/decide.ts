@@ -120,7 +120,9 @@ export class AvoidanceDecider {
 
     if (mode === MODE_MANOEUVRING) {
       const k = pic.indexOf(state.forShip[row]);
-      const past = k < 0 || (this.tcpa[k] < 0 && rangeRate(pic, k) > 0);
+      // Past: the CPA is behind her and the range opens — or, on nearly the other's course and
+      // speed, the CPA has moved beyond the horizon (she would keep station on her for ever).
+      const past = k < 0 || (this.tcpa[k] < 0 && rangeRate(pic, k) > 0) || this.tcpa[k] > s.horizonS;
       if (past && !this.anyRisk(pic, s, baseN, baseE)) {
         out.event = EVENT_RESUME;
         out.other = state.forShip[row];
@@ -305,8 +307,10 @@ export class AvoidanceDecider {
             course = baseCourseRad + side * step * ALTERATION_STEP_RAD;
             const vN = speed * Math.cos(course);
             const vE = speed * Math.sin(course);
+            // Exact only while it can matter: below both `need` and the best so far it neither clears nor improves.
+            const m = this.minCpa(pic, s, vN, vE, Math.min(need, bestMin));
+            if (!(m >= need || m > bestMin)) continue;
             if (speed > 0 && coast !== null && this.meetsLand(pic, s, coast, vN, vE)) continue;
-            const m = this.minCpa(pic, s, vN, vE);
             if (m > bestMin) {
               bestMin = m;
               bestCourse = course;
@@ -355,12 +359,24 @@ export class AvoidanceDecider {
     return this.ct[0] < s.safeCpaM && this.ct[1] > 0 && this.ct[1] <= s.horizonS;
   }
 
-  /** Least of cpaWith over the targets at velocity (vN, vE); Infinity if none closes. */
-  private minCpa(pic: LookoutPicture, s: AvoidanceSettings, vN: number, vE: number): number {
+  /**
+   * Least of cpaWith over the targets at velocity (vN, vE); Infinity if none closes. Stops as soon
+   * as it falls below `floor` (then only "below floor" is known).
+   */
+  private minCpa(
+    pic: LookoutPicture,
+    s: AvoidanceSettings,
+    vN: number,
+    vE: number,
+    floor = -Infinity,
+  ): number {
     let m = Infinity;
     for (let k = 0; k < pic.count; k++) {
       const c = this.cpaWith(pic, s, k, vN, vE);
-      if (c < m) m = c;
+      if (c < m) {
+        m = c;
+        if (m < floor) return m;
+      }
     }
     return m;
   }
