@@ -10,6 +10,7 @@
  *
  * The cases the rules as built do not yet meet are listed in SHORT with what falls short; they
  * run as `it.fails` (so one that comes right shows up, and must then leave the list).
+ * imazuWorldOwn.test.ts and imazuWorldAll.test.ts run the two variants.
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
@@ -43,17 +44,17 @@ export const SHORT: Record<string, string> = {
   '22-all': 'two targets pass 0.40 NM apart (each plans as if the others held their course)',
 };
 
-describe('Imazu (1987) situations through the world', () => {
-  it('the committed files are what scripts/imazu-examples.ts writes', () => {
-    for (const c of IMAZU_CASES)
-      for (const every of [false, true])
+/** The suite of one variant (two files, so that Vitest runs the two variants side by side). */
+export function imazuWorldSuite(every: boolean): void {
+  describe(`Imazu (1987) situations through the world, ${every ? 'every ship' : 'only the own ship'} keeping a lookout`, () => {
+    it('the committed files are what scripts/imazu-examples.ts writes', () => {
+      for (const c of IMAZU_CASES)
         expect(JSON.parse(readFileSync(imazuFile(c.n, every), 'utf8'))).toEqual(
           JSON.parse(JSON.stringify(imazuScenario(c, every))),
         );
-  });
+    });
 
-  for (const c of IMAZU_CASES)
-    for (const every of [false, true]) {
+    for (const c of IMAZU_CASES) {
       const key = `${c.n}-${every ? 'all' : 'own'}`;
       const test = SHORT[key] ? it.fails : it;
       test(
@@ -86,4 +87,5 @@ describe('Imazu (1987) situations through the world', () => {
         SLOW,
       );
     }
-});
+  });
+}
