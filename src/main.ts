@@ -30,6 +30,9 @@ import { mountNotices } from './page/notices';
 import { mountPageMap } from './page/pageMap';
 import type { PageParts } from './page/pageParts';
 import { openPageSession } from './page/pageSession';
+import { openThisTab, tabStorage } from './app/persist/tabSessions';
+import type { KeptForUndo } from './app/persist/sessionSaver';
+import { mountStoredRuns } from './ui/storedRuns';
 import { runKeeper } from './page/runKeeper';
 import { controllerViews, subscribeRunViews, type RunViewParts } from './page/runViews';
 import { scenarioLoader } from './page/scenarioLoad';
@@ -39,6 +42,8 @@ import { toolbarActions } from './page/toolbarActions';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
+// This tab's session (each tab keeps its own run), read before anything restores from it.
+const tab = openThisTab(tabStorage(), localStorage, Date.now());
 const notices = mountNotices($('notice'), $('error-banner'));
 const { notify } = notices;
 const form = mountInputPanel($('inputs'));
@@ -71,7 +76,7 @@ const parts: PageParts = {
   map: () => map.view(),
   traffic: () => traffic,
   lateLand: () => lateLand,
-  keepForUndo: (what) => keepForUndo(what),
+  keepForUndo: (what) => keeper.keep(what),
   invalidInputsMessage: () => {
     const p = form.problem();
     return p ? `Correct the marked fields first: ${p}` : INVALID_INPUTS_MESSAGE;
@@ -87,7 +92,8 @@ const map = mountPageMap({
 });
 const side = mountSideColumn($('readouts'), parts, () => loadedScenario, localStorage);
 const undo = mountUndoBar(notices.errorBanner);
-const keepForUndo = runKeeper({ ...parts, storage: localStorage, undo });
+const keptChanged = (k: KeptForUndo | null) => session.setKept(k);
+const keeper = runKeeper({ ...parts, storage: localStorage, sessionKey: tab.localKey, undo, keptChanged });
 
 const loadFile = scenarioLoader({ ...parts, setLoaded: (s) => (loadedScenario = s) });
 const toolbar = mountToolbar($('toolbar'), {
@@ -96,7 +102,7 @@ const toolbar = mountToolbar($('toolbar'), {
     if (controller.start(form.values())) lateLand.hideUndo();
   },
   pauseResume: () => controller.togglePause(),
-  reset: () => keepForUndo('Reset'),
+  reset: () => keeper.keep('Reset'),
   timeScale: (s) => controller.setTimeScale(s),
   follow: (on) => controller.setFollow(on),
   ...toolbarActions(parts),
@@ -108,10 +114,11 @@ const lateLand = new LateLand({
   controller,
   form,
   storage: localStorage,
+  sessionKey: tab.localKey,
   loaded: () => loadedScenario,
   setLoaded: (s) => (loadedScenario = s),
   startsOnLand: (ships) => traffic.startsOnLand(ships),
-  hideUndoBar: () => undo.hide(),
+  hideUndoBar: () => keeper.hide(),
   formRestored: () => {
     refreshToolbar();
     side.environment.formChanged(form.model());
@@ -121,7 +128,8 @@ const lateLand = new LateLand({
 });
 
 // A share link's scenario goes through the same loader as a file.
-mountPageShareLink(boxAfter($('toolbar')), { ...parts, mapReady: () => map.ready(), loadFile });
+const restoredInputs = () => !!(tab.saved ?? tab.texts);
+const shareLink = mountPageShareLink(boxAfter($('toolbar')), { ...parts, loadFile, restoredInputs });
 
 fleet.onRemove((i) => controller.queue.remove(i));
 form.onChange((id) => {
@@ -147,15 +155,16 @@ mountSettingsPanel($('settings'), {
 });
 
 // What a reload would otherwise lose: the inputs at once, the run once the map is shown.
-const session = openPageSession({ ...parts, storage: localStorage });
+const storedRuns = mountStoredRuns(notices.errorBanner);
+const session = openPageSession({ ...parts, storage: localStorage, tab, storedRuns, keeper });
 refreshToolbar();
 // The Controls panel and the keyboard start from the command the form shows, not from 0.
 const formCommandDeg = form.value('rudderCommandDeg');
 if (formCommandDeg !== null) controller.setRudderCommandDeg(formCommandDeg, 'form');
 void session
   .restoreRun(map.create(loadMapSettings()))
-  // A run saved before its file's late coastline check came back unchecked: checked now.
-  .then(() => lateLand.checkRestored());
+  // A run saved before its file's late coastline check came back unchecked: checked now; then links.
+  .then(() => (lateLand.checkRestored(), shareLink.openLinks()));
 
 const controls = mountControls($('controls'), controller, steering, localStorage);
 controller.events.on('afterFrame', () => controls.show());

@@ -7,7 +7,9 @@
 import { LAND_UNCHECKED } from '../app/land/lateLandAnswer';
 import { initialCommandDeg, showInForm } from '../app/form/loadedScenario';
 import { ScenarioError, type Scenario } from '../io/scenario';
+import { cliScenarioShips } from '../io/trafficScenario';
 import { PROGRESS_FROM_BYTES, loadScenarioFile, progressText } from '../io/scenarioLoadClient';
+import type { LoadProgress } from '../io/scenarioFileCheck';
 import type { PageParts } from './pageParts';
 
 export type ScenarioLoadDeps = Pick<
@@ -22,7 +24,10 @@ export function scenarioLoader(d: ScenarioLoadDeps): (file: File) => void {
   const { controller, form, notify } = d;
   return (file) => {
     const showProgress = file.size >= PROGRESS_FROM_BYTES;
-    void loadScenarioFile(file, (p) => showProgress && notify(progressText(file.name, p))).then(async (r) => {
+    const progress = (p: LoadProgress) => showProgress && notify(progressText(file.name, p), 'progress');
+    void loadScenarioFile(file, progress).then(async (r) => {
+      // the reading is over: its progress line goes, whatever the result (said below)
+      if (showProgress) notify('', 'progress');
       try {
         if (!r.ok) throw new ScenarioError(r.issues);
         const s = r.scenario;
@@ -34,11 +39,15 @@ export function scenarioLoader(d: ScenarioLoadDeps): (file: File) => void {
         const landLater = traffic.encounterStats().land === 'loading';
         const onLand = landLater ? [] : await traffic.startsOnLand(s.ships);
         if (onLand?.length) throw new ScenarioError(onLand);
+        // Its traffic as the CLI generates it (on water once the coastline is there), or the
+        // CLI's refusal of it — before anything is changed.
+        const cli = cliScenarioShips(s, controller.land);
+        if ('issues' in cli) throw new ScenarioError(cli.issues);
         const before = lateLand.beforeLoad();
         // showInForm refuses (throws) before it changes anything: then nothing was changed indeed.
         showInForm(form, s);
         const earlierRun = controller.state !== 'idle' ? d.keepForUndo('Load scenario') : null;
-        controller.useScenario(s);
+        controller.useScenario(s, cli.ships);
         d.setLoaded(s);
         // The file's command at t = 0, through the command path (the field shows it back).
         controller.setRudderCommandDeg(initialCommandDeg(s.ships[0]), 'form');

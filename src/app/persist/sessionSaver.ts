@@ -11,7 +11,13 @@ import type { Scenario } from '../../io/scenario';
 import type { World } from '../../sim/world/world';
 import { SessionCheckpoints, type RunCheckpoint } from './runRestore';
 import type { RunStore } from './runStore';
-import { saveSession, type StoredRunPointer } from './session';
+import {
+  MAX_SESSION_CHECKPOINT_CHARS,
+  saveSession,
+  type KeptPointer,
+  type StoredRunPointer,
+} from './session';
+import { pointedKeys } from './tabSessions';
 import { runTail } from './runTail';
 
 /** What the saver reads from the page's run (the controller). */
@@ -27,10 +33,20 @@ export interface SessionSaverDeps {
   readonly storage: Storage;
   /** Resolves to the store, or rejects saying why IndexedDB cannot be used. */
   readonly store: Promise<RunStore>;
-  /** This page session's record key. */
+  /** This page session's record key (IndexedDB). */
   readonly key: string;
+  /** This tab's session key in localStorage (tabSessions.ts). */
+  readonly localKey: string;
   notify(message: string, kind: 'info' | 'error'): void;
   now?(): number;
+}
+
+/** The run kept one Undo away, as the page has it (page/runKeeper.ts). */
+export interface KeptForUndo {
+  readonly what: string;
+  /** The run as recorded up to where it was kept. */
+  readonly recorded: { scenario: Scenario; stepCount: number };
+  readonly checkpoint?: RunCheckpoint;
 }
 
 /** What the last save did (for the e2e tests and the bench). */
@@ -47,6 +63,10 @@ export interface SaveStats {
   readonly writtenStepCount: number | null;
   /** Why IndexedDB is not used, or null. */
   readonly fallbackWhy: string | null;
+  /** This tab's session key in localStorage. */
+  readonly localKey: string;
+  /** Runs kept one Undo away written to IndexedDB so far (completed). */
+  readonly keptWritten: number;
 }
 
 export class SessionSaver {
@@ -69,6 +89,9 @@ export class SessionSaver {
   /** The step of this run's first checkpoint put in the store (what it holds before any is written). */
   private firstPutStep: number | null = null;
   private readonly now: () => number;
+  /** The kept run's pointer, written with every save (null: none kept). */
+  private kept: KeptPointer | null = null;
+  private keptWritten = 0;
 
   constructor(private readonly deps: SessionSaverDeps) {
     this.now = deps.now ?? (() => performance.now());
@@ -81,14 +104,13 @@ export class SessionSaver {
   /** Saves now; `leaving`: the page is being hidden or closed (take a fresh checkpoint if cheap). */
   save(texts: Record<string, string>, timeScale: number | undefined, run: SessionRun, leaving = false): void {
     this.lastArgs = [texts, timeScale, run];
-    const storage = this.deps.storage;
     if (this.why !== null) return this.saveLocal(texts, timeScale, run, leaving);
     const world = run.world;
     if (!world) {
       this.pointer = null;
       this.lastPut = null;
       this.checkpoints.forSave(null, () => null, this.now());
-      saveSession(storage, { texts, timeScale });
+      this.write({ texts, timeScale });
       return;
     }
     const t0 = this.now();
@@ -103,7 +125,39 @@ export class SessionSaver {
     const p = this.pointer;
     const fromStep = this.completedStep ?? this.firstPutStep ?? Infinity;
     const stored = p && world.stepCount >= fromStep ? { ...p, tail: runTail(world, fromStep) } : p;
-    saveSession(storage, { texts, timeScale, ...(stored ? { stored } : {}) });
+    const ownName = (cp ?? this.lastPut)?.scenario.ships[0]?.name;
+    const about = stored
+      ? { tS: world.tS, ships: world.shipCount, ...(ownName ? { name: ownName } : {}) }
+      : undefined;
+    this.write({ texts, timeScale, ...(stored ? { stored, about } : {}) });
+  }
+
+  private write(s: Parameters<typeof saveSession>[1]): ReturnType<typeof saveSession> {
+    const all = this.kept ? { ...s, kept: this.kept } : s;
+    return saveSession(this.deps.storage, all, MAX_SESSION_CHECKPOINT_CHARS, this.deps.localKey);
+  }
+
+  /**
+   * The run kept one Undo away (null: none now — brought back, or no longer on offer): kept across
+   * a reload too. Its checkpoint goes to the store under a key of its own (the run going next
+   * writes this page's key); without the store, its recorded run goes in localStorage.
+   */
+  setKept(k: KeptForUndo | null): void {
+    const keptKey = `${this.deps.key}.kept`;
+    if (!k) this.kept = null;
+    else if (this.store && this.why === null && k.checkpoint) {
+      const cp = k.checkpoint;
+      this.kept = { what: k.what, stepCount: k.recorded.stepCount, key: keptKey };
+      const pointer = this.kept;
+      this.store.put(keptKey, cp, 0, true).then(
+        () => this.keptWritten++,
+        () => {
+          // not written (storage full…): a reload cannot offer it; the pointer would name nothing
+          if (this.kept === pointer) this.kept = null;
+        },
+      );
+    } else this.kept = { what: k.what, stepCount: k.recorded.stepCount, run: k.recorded };
+    if (this.lastArgs) this.save(...this.lastArgs);
   }
 
   private put(store: RunStore, cp: RunCheckpoint): void {
@@ -123,8 +177,11 @@ export class SessionSaver {
         if (id === this.scenarioId) this.completedStep = cp.stepCount;
         if (this.cleaned) return;
         this.cleaned = true;
-        // Earlier page sessions' runs: no pointer names them any more.
-        store.deleteAllBut(this.deps.key).catch(() => {});
+        // Earlier page sessions' runs that no tab's session names any more (other tabs' are kept).
+        const keep = pointedKeys(this.deps.storage);
+        keep.add(this.deps.key);
+        if (this.kept?.key) keep.add(this.kept.key);
+        store.deleteAllBut(keep).catch(() => {});
       },
       (e: unknown) => {
         this.storedScenario = null;
@@ -152,7 +209,7 @@ export class SessionSaver {
     const rec = run.recorded();
     const t0 = this.now();
     const cp = this.checkpoints.forSave(rec ? run.world : null, () => run.checkpoint(), t0, leaving);
-    const result = saveSession(this.deps.storage, {
+    const result = this.write({
       texts,
       run: rec ? { ...rec, ...(cp ? { checkpoint: cp } : {}) } : undefined,
       timeScale,
@@ -183,6 +240,8 @@ export class SessionSaver {
       written: this.written,
       writtenStepCount: this.writtenStepCount,
       fallbackWhy: this.why,
+      localKey: this.deps.localKey,
+      keptWritten: this.keptWritten,
     };
   }
 }
