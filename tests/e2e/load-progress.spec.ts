@@ -60,8 +60,9 @@ for (const [name, text, refused] of files)
     await expect(notice).not.toContainText('Reading');
     const seen = await page.evaluate(() => (window as unknown as { __noticeTexts: string[] }).__noticeTexts);
     expect(seen.some((t) => t.startsWith(`Reading ${name}:`))).toBe(true);
-    // longer than any notice's timer: the refusal is still there, and no progress line came back
-    await page.waitForTimeout(13_000);
+    // longer than any notice's timer (INFO_MS, 8 s, in src/page/notices.ts): the refusal is still
+    // there, and no progress line came back
+    await page.waitForTimeout(9_000);
     await expect(banner).toHaveText(refused);
     await expect(notice).not.toContainText('Reading');
     await banner.getByRole('button', { name: 'Dismiss' }).click();
