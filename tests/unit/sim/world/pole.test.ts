@@ -81,7 +81,9 @@ describe('ships pass over the poles', () => {
           const heading = south ? 180 : 0;
           const U = knToMps(speedKn);
           const toPoleM = R * degToRad(90 - colatFrom);
-          const t = Math.round((beyond * toPoleM) / U / dtS) * dtS;
+          // whole steps, and at least `beyond` times the way to the pole (rounded, a ship 100 m
+          // from the pole on 1 s steps of 16 m could stop short of it)
+          const t = Math.ceil((beyond * toPoleM) / U / dtS) * dtS;
           const s = sail(straightShip(lat0, lngDeg, heading, speedKn), t, dtS);
           const want = sphericalGeodesy.computeOffset({ lat: lat0, lng: lngDeg }, U * t, heading);
           const offM = sphericalGeodesy.computeDistanceBetween({ lat: s.latDeg, lng: s.lngDeg }, want);
@@ -94,6 +96,14 @@ describe('ships pass over the poles', () => {
       ),
       { numRuns: 40 },
     );
+  });
+
+  it('the counterexample of a stop short of the pole (113 m from it, 1 s steps) is past it', () => {
+    const colat = 89.9989852924649;
+    const U = knToMps(30.739843391187684);
+    const t = Math.ceil((1.05 * R * degToRad(90 - colat)) / U);
+    const s = sail(straightShip(colat, 0, 0, 30.739843391187684), t, 1);
+    expect(wrapDeg180(s.headingDeg)).toBeCloseTo(180, 9);
   });
 
   it('a ship on any steady heading within 70° of the pole passes it and sails away (property)', () => {
