@@ -57,26 +57,27 @@ function formatValue(v: unknown): string {
   return json.length > 60 ? json.slice(0, 57) + '…' : json;
 }
 
+/** A file schema's issues (parsed with `reportInput`) as `path: reason (got value)` lines. */
+export function schemaIssueLines(
+  issues: readonly { code: string; path: readonly PropertyKey[]; message: string }[],
+): string[] {
+  return issues.map((i) => {
+    const input = (i as { input?: unknown }).input;
+    const keys = (i as { keys?: string[] }).keys;
+    const got =
+      i.code === 'unrecognized_keys' && keys ? `unknown field ${keys.map((k) => `"${k}"`).join(', ')}` : null;
+    return got
+      ? `${formatPath(i.path)}: ${got}`
+      : `${formatPath(i.path)}: ${i.message} (got ${formatValue(input)})`;
+  });
+}
+
 /** Validates an already-parsed JSON value. Throws ScenarioError. */
 export function validateScenario(data: unknown): Scenario {
   const tooBig = jsonPrecheckIssue(data);
   if (tooBig) throw new ScenarioError([tooBig]);
   const r = scenarioSchema.safeParse(data, { reportInput: true });
-  if (!r.success) {
-    throw new ScenarioError(
-      r.error.issues.map((i) => {
-        const input = (i as { input?: unknown }).input;
-        const keys = (i as { keys?: string[] }).keys;
-        const got =
-          i.code === 'unrecognized_keys' && keys
-            ? `unknown field ${keys.map((k) => `"${k}"`).join(', ')}`
-            : null;
-        return got
-          ? `${formatPath(i.path)}: ${got}`
-          : `${formatPath(i.path)}: ${i.message} (got ${formatValue(input)})`;
-      }),
-    );
-  }
+  if (!r.success) throw new ScenarioError(schemaIssueLines(r.error.issues));
   const scenario = r.data;
   const n = scenario.ships.length;
   const badGhost = scenario.ships.flatMap((s, i) =>

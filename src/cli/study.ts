@@ -1,0 +1,150 @@
+/**
+ * Traffic studies: `npm run -s study -- STUDY.json --out DIR [--workers K]` runs every variant of
+ * the study over its seeds (run i with traffic seed firstSeed + i) on K worker threads (default:
+ * the cores), each run the world `simulate` builds and steps, and writes DIR/summary.json,
+ * DIR/runs.csv, DIR/events.csv and DIR/density.geojson (io/study/studyOutputs.ts), byte-identical
+ * whatever K. Finished runs are kept in DIR/runs/, so a study interrupted (Ctrl-C, a crash) and
+ * rerun with the same DIR does only the rest. A progress bar on stderr. A bad study file: every
+ * problem named by its field, exit 2, nothing written.
+ */
+import { availableParallelism } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { ScenarioError } from '../io/scenario';
+import { MAX_CLI_FILE_BYTES } from '../io/scenarioLimits';
+import { loadStudy, StudyError, type LoadedStudy } from '../io/study/studyFile';
+import type { RunResult } from '../io/study/studyRun';
+import { densityGeojson, runsCsv, studyEventsCsv, summaryJson } from '../io/study/studyOutputs';
+import { UsageError, numberFlag, parseArgs } from './args';
+import { runCliAsync } from './cliCommon';
+import { checkOutputsApart, inputIdentity, outputTarget, writeOutput } from './outputFile';
+import { readInputBytes } from './readInput';
+import { Progress } from './study/progress';
+import { checkStudyDir, finishedRuns, keepRun, studyDigest } from './study/studyDir';
+import { RunFailed, runOnThreads } from './study/threadPool';
+import { mkdirSync } from 'node:fs';
+
+const USAGE = 'usage: npm run -s study -- STUDY.json --out DIR [--workers K]';
+const OUTPUTS = ['summary.json', 'runs.csv', 'events.csv', 'density.geojson'] as const;
+
+function readStudy(file: string): LoadedStudy {
+  const asStudyError = (e: unknown, where: string) =>
+    e instanceof ScenarioError ? new StudyError(e.issues.map((i) => `${where}${i}`)) : e;
+  let bytes: Uint8Array;
+  try {
+    bytes = readInputBytes(file, MAX_CLI_FILE_BYTES);
+  } catch (e) {
+    throw asStudyError(e, '');
+  }
+  return loadStudy(bytes, (path) => {
+    try {
+      return readInputBytes(resolve(dirname(file), path), MAX_CLI_FILE_BYTES);
+    } catch (e) {
+      if (e instanceof UsageError)
+        throw new StudyError([`scenario: ${e.message} (relative to the study file)`]);
+      throw asStudyError(e, `scenario (${path}): `);
+    }
+  });
+}
+
+async function main(argv: readonly string[]): Promise<number> {
+  return runCliAsync('study', USAGE, async () => {
+    const args = parseArgs(argv, ['out', 'workers'], ['help']);
+    if (args.flags.has('help')) {
+      process.stdout.write(USAGE + '\n');
+      return 0;
+    }
+    if (args.positional.length !== 1) throw new UsageError('give exactly one study file');
+    const out = args.flags.get('out');
+    if (typeof out !== 'string') throw new UsageError('give --out DIR (the folder the study writes)');
+    const workersFlag = numberFlag(args, 'workers');
+    if (
+      workersFlag !== undefined &&
+      !(Number.isInteger(workersFlag) && workersFlag >= 1 && workersFlag <= 256)
+    )
+      throw new UsageError(`--workers: must be a whole number from 1 to 256 (got ${workersFlag})`);
+    const workers = workersFlag ?? availableParallelism();
+    const input = args.positional[0];
+    let study: LoadedStudy;
+    try {
+      study = readStudy(input);
+    } catch (e) {
+      if (e instanceof StudyError) {
+        process.stderr.write(`study: invalid study file:\n  ${e.issues.join('\n  ')}\n`);
+        return 2;
+      }
+      throw e;
+    }
+    checkStudyDir(out);
+    const targets = () => OUTPUTS.map((name) => outputTarget('--out', join(out, name)));
+    mkdirSync(out, { recursive: true });
+    checkOutputsApart({ path: input, ...inputIdentity(input) }, targets());
+    const digest = studyDigest(study);
+    const results = new Map<string, RunResult>();
+    const key = (v: number, r: number) => `${v}/${r}`;
+    for (const r of finishedRuns(out, study, digest)) results.set(key(r.variant, r.run), r);
+    const tasks: { variant: number; run: number }[] = [];
+    for (let run = 0; run < study.file.runs; run++)
+      study.variants.forEach((_, variant) => {
+        if (!results.has(key(variant, run))) tasks.push({ variant, run });
+      });
+    const total = study.file.runs * study.variants.length;
+    const shipsOf = (v: number) =>
+      study.variants[v].scenario.ships.length + study.variants[v].scenario.traffic!.count;
+    const stepsOf = (v: number) =>
+      shipsOf(v) * Math.round(study.file.durationS / study.variants[v].scenario.dtS);
+    const progress = new Progress(
+      total,
+      results.size,
+      tasks.reduce((s, t) => s + stepsOf(t.variant), 0),
+    );
+    if (results.size > 0)
+      process.stderr.write(`study: ${results.size} of ${total} runs kept from ${join(out, 'runs')}\n`);
+
+    const pool = runOnThreads(study, tasks, workers, {
+      onSteps: (n) => progress.steps(n),
+      onResult: (r) => {
+        keepRun(out, digest, r);
+        results.set(key(r.variant, r.run), r);
+        progress.runDone();
+      },
+    });
+    let interrupted = false;
+    const onSigint = () => {
+      interrupted = true;
+      void pool.stop();
+    };
+    process.on('SIGINT', onSigint);
+    try {
+      await Promise.race([pool.done, new Promise<void>((r) => process.once('SIGINT', () => r()))]);
+    } catch (e) {
+      if (e instanceof RunFailed) {
+        progress.end();
+        const name = study.variants[e.variant].name;
+        process.stderr.write(
+          `study: run ${e.run} of variant "${name}" (seed ${study.file.firstSeed + e.run}) failed:\n  ${e.issues.join('\n  ')}\n`,
+        );
+        return 2;
+      }
+      throw e;
+    } finally {
+      process.off('SIGINT', onSigint);
+    }
+    progress.end();
+    if (interrupted) {
+      await pool.stop();
+      process.stderr.write(
+        `study: interrupted; ${results.size} of ${total} runs are kept in ${join(out, 'runs')}: run the same command again to do the rest\n`,
+      );
+      return 130;
+    }
+    const all = [...results.values()];
+    const [summary, runs, events, density] = targets();
+    writeOutput(summary, summaryJson(study, all));
+    writeOutput(runs, runsCsv(study, all));
+    writeOutput(events, studyEventsCsv(study, all));
+    writeOutput(density, densityGeojson(study, all));
+    return 0;
+  });
+}
+
+process.exitCode = await main(process.argv.slice(2));
