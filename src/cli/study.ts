@@ -7,6 +7,7 @@
  * rerun with the same DIR does only the rest. A progress bar on stderr. A bad study file: every
  * problem named by its field, exit 2, nothing written.
  */
+import { mkdirSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { ScenarioError } from '../io/scenario';
@@ -21,7 +22,6 @@ import { readInputBytes } from './readInput';
 import { Progress } from './study/progress';
 import { checkStudyDir, finishedRuns, keepRun, studyDigest } from './study/studyDir';
 import { RunFailed, runOnThreads } from './study/threadPool';
-import { mkdirSync } from 'node:fs';
 
 const USAGE = 'usage: npm run -s study -- STUDY.json --out DIR [--workers K]';
 const OUTPUTS = ['summary.json', 'runs.csv', 'events.csv', 'density.geojson'] as const;
@@ -109,13 +109,15 @@ async function main(argv: readonly string[]): Promise<number> {
       },
     });
     let interrupted = false;
+    let wake = () => {};
     const onSigint = () => {
       interrupted = true;
       void pool.stop();
+      wake();
     };
     process.on('SIGINT', onSigint);
     try {
-      await Promise.race([pool.done, new Promise<void>((r) => process.once('SIGINT', () => r()))]);
+      await Promise.race([pool.done, new Promise<void>((r) => (wake = r))]);
     } catch (e) {
       if (e instanceof RunFailed) {
         progress.end();

@@ -33,20 +33,21 @@ export class Progress {
     this.draw(false);
   }
 
+  /** A run finished: redrawn at once on a terminal; in a log, the last run's line is the end. */
   runDone(): void {
     this.done++;
-    this.draw(true);
+    this.draw(this.tty || this.done === this.total);
   }
 
+  /** The last line (unless the last run just drew it). */
   end(): void {
-    if (this.done < this.total) this.draw(true); // the last run's line is the end's
+    if (this.done < this.total) this.draw(true);
     if (this.tty) process.stderr.write('\n');
   }
 
   private draw(force: boolean): void {
     const now = Date.now();
     if (!force && now - this.last < (this.tty ? REDRAW_MS : LINE_MS)) return;
-    if (!this.tty && force && this.done < this.total && now - this.last < LINE_MS) return;
     this.last = now;
     const elapsedS = (now - this.t0) / 1000;
     const rate = elapsedS > 0 ? this.stepsDone / elapsedS : 0;
