@@ -8,17 +8,25 @@ import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Topology } from 'topojson-specification';
 
+import type { PlanarPolygon } from '../geo/coastline/antimeridian';
 import { landPolygons } from '../geo/coastline/landTopology';
 import { LandIndex } from '../sim/traffic/landIndex';
 
 let cached: LandIndex | null = null;
+let polygons: PlanarPolygon[] | null = null;
+
+/** The land-10m polygons, degrees (cached). */
+export function land10mPolygons(): PlanarPolygon[] {
+  if (!polygons) {
+    const file = createRequire(import.meta.url).resolve('world-atlas/land-10m.json');
+    const topology = JSON.parse(readFileSync(file, 'utf8')) as Topology;
+    polygons = landPolygons(topology);
+  }
+  return polygons;
+}
 
 /** The land-10m index (cached). */
 export function landIndex10m(): LandIndex {
-  if (!cached) {
-    const file = createRequire(import.meta.url).resolve('world-atlas/land-10m.json');
-    const topology = JSON.parse(readFileSync(file, 'utf8')) as Topology;
-    cached = new LandIndex(landPolygons(topology));
-  }
+  if (!cached) cached = new LandIndex(land10mPolygons());
   return cached;
 }

@@ -2,7 +2,8 @@
  * Traffic studies: `npm run -s study -- STUDY.json --out DIR [--workers K]` runs every variant of
  * the study over its seeds (run i with traffic seed firstSeed + i) on K worker threads (default:
  * the cores), each run the world `simulate` builds and steps, and writes DIR/summary.json,
- * DIR/runs.csv, DIR/events.csv and DIR/density.geojson (io/study/studyOutputs.ts), byte-identical
+ * DIR/runs.csv, DIR/events.csv, DIR/density.geojson (io/study/studyOutputs.ts) and DIR/report.html
+ * (io/study/studyReport.ts: one page that opens offline), byte-identical
  * whatever K. Finished runs are kept in DIR/runs/, so a study interrupted (Ctrl-C, a crash) and
  * rerun with the same DIR does only the rest. A progress bar on stderr. A bad study file: every
  * problem named by its field, exit 2, nothing written.
@@ -19,12 +20,14 @@ import { UsageError, numberFlag, parseArgs } from './args';
 import { runCliAsync } from './cliCommon';
 import { checkOutputsApart, inputIdentity, outputTarget, writeOutput } from './outputFile';
 import { readInputBytes } from './readInput';
+import { land10mPolygons } from './landIndexNode';
+import { studyReportHtml } from '../io/study/studyReport';
 import { Progress } from './study/progress';
 import { checkStudyDir, finishedRuns, keepRun, studyDigest } from './study/studyDir';
 import { RunFailed, runOnThreads } from './study/threadPool';
 
 const USAGE = 'usage: npm run -s study -- STUDY.json --out DIR [--workers K]';
-const OUTPUTS = ['summary.json', 'runs.csv', 'events.csv', 'density.geojson'] as const;
+const OUTPUTS = ['summary.json', 'runs.csv', 'events.csv', 'density.geojson', 'report.html'] as const;
 
 function readStudy(file: string): LoadedStudy {
   const asStudyError = (e: unknown, where: string) =>
@@ -140,11 +143,18 @@ async function main(argv: readonly string[]): Promise<number> {
       return 130;
     }
     const all = [...results.values()];
-    const [summary, runs, events, density] = targets();
-    writeOutput(summary, summaryJson(study, all));
-    writeOutput(runs, runsCsv(study, all));
+    const [summary, runs, events, density, report] = targets();
+    const texts = {
+      summaryJson: summaryJson(study, all),
+      runsCsv: runsCsv(study, all),
+      densityGeojson: densityGeojson(study, all),
+    };
+    writeOutput(summary, texts.summaryJson);
+    writeOutput(runs, texts.runsCsv);
     writeOutput(events, studyEventsCsv(study, all));
-    writeOutput(density, densityGeojson(study, all));
+    writeOutput(density, texts.densityGeojson);
+    const studyText = new TextDecoder().decode(readInputBytes(input, MAX_CLI_FILE_BYTES));
+    writeOutput(report, studyReportHtml({ ...texts, studyText, land: land10mPolygons() }));
     return 0;
   });
 }

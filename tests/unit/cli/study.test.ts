@@ -12,7 +12,7 @@ import { describe, expect, it } from 'vitest';
 
 const SLOW = 120_000;
 const dir = mkdtempSync(join(tmpdir(), 'mts-study-'));
-const OUTPUTS = ['summary.json', 'runs.csv', 'events.csv', 'density.geojson'];
+const OUTPUTS = ['summary.json', 'runs.csv', 'events.csv', 'density.geojson', 'report.html'];
 
 const scenario = {
   version: 1,
