@@ -1,7 +1,8 @@
 /**
  * One run of a study: the world the CLI's `simulate` builds from the run's scenario (buildWorld
  * with the coastline), stepped for the study's duration, with the encounter monitor (the events
- * CSV's collisions and groundings, on its check cadence) and the near-miss counter fed the same
+ * CSV's collisions and groundings, on its check cadence, and the avoidance decisions as simulate
+ * merges them) and the near-miss counter fed the same
  * ship kinematics at each check; ship time, near misses, collisions and groundings tallied on the
  * density grid. Deterministic: the same study, variant and run give the same result, in any
  * thread. Pure (no Node, no DOM): the CLI hands it the land index.
@@ -12,7 +13,7 @@ import type { LandIndex } from '../../sim/traffic/landIndex';
 import { DensityGrid, type DensityCell } from '../../sim/study/densityGrid';
 import { NearMissCounter } from '../../sim/study/nearMiss';
 import { degToRad } from '../../units/units';
-import { eventsCsvRow } from '../eventsCsv';
+import { eventsCsvRow, mergedEvents } from '../eventsCsv';
 import { buildWorld } from '../scenario';
 import { runScenario, StudyError, type LoadedStudy } from './studyFile';
 
@@ -99,7 +100,7 @@ export function runStudyRun(
     collisions: log.filter((e) => e.kind === 'collision').length,
     groundings: log.filter((e) => e.kind === 'grounding').length,
     nearMisses: [...nearMiss.counts],
-    events: log.map((e) => eventsCsvRow(e, name)),
+    events: mergedEvents(log, world.avoidanceLog()).map((e) => eventsCsvRow(e, name)),
     density: grid.sorted(),
   };
 }

@@ -22,6 +22,8 @@ const scenario = {
     count: 12,
     area: { south: 6.0, west: 109.0, north: 6.06, east: 109.06 },
     speedKn: { min: 10, max: 16 },
+    // with a lookout, so the events hold avoidance decisions too (merged as simulate merges them)
+    avoidance: { rules: 'colreg' },
   },
   ships: [
     {
@@ -129,6 +131,7 @@ describe('study', () => {
         .filter((l) => l.startsWith('today,1,'))
         .map((l) => l.slice('today,1,'.length));
       expect(fromSimulate.length).toBeGreaterThan(0);
+      expect(fromSimulate.some((l) => l.includes(',avoid_'))).toBe(true);
       expect(fromStudy).toEqual(fromSimulate);
     },
     SLOW,
