@@ -299,7 +299,8 @@ export function buildWorld(scenario: Scenario, options: BuildOptions = {}): Worl
   });
   ships.forEach((s, i) => {
     const path = i < scenario.ships.length ? `ships[${i}].autopilot` : `traffic (ship ${i})`;
-    if (s.autopilot) attachScenarioAutopilot(world, i, s.autopilot, path);
+    const lookout = toAvoidanceSettings(s.avoidance, 'none') !== null;
+    if (s.autopilot) attachScenarioAutopilot(world, i, s.autopilot, path, lookout);
   });
   // Collision avoidance: at the encounter monitor's interval, clear of the grounding check's coastline.
   world.setAvoidanceCheckEveryS(scenario.encounters?.checkEveryS ?? DEFAULT_ENCOUNTERS.checkEveryS);
@@ -326,9 +327,20 @@ function attachScenarioAutopilot(
   index: number,
   a: NonNullable<ScenarioShip['autopilot']>,
   path: string,
+  lookout: boolean,
 ): void {
+  const config = toAutopilotConfig(a);
   try {
-    attachAutopilot(world, index, toAutopilotConfig(a));
+    // A ship that keeps a lookout steers her turns along their planned track: every manoeuvre ends
+    // in a re-join, and she must be back on her line within 0.05 L a leg's length after a turn.
+    // (Off for every other ship, so the files written before replay as they did.)
+    attachAutopilot(
+      world,
+      index,
+      lookout && config.mode === 'route'
+        ? { ...config, options: { ...config.options, trackTurns: true } }
+        : config,
+    );
   } catch (e) {
     if (e instanceof RangeError || e instanceof ParameterError)
       throw new ScenarioError([`${path}: ${e.message}`]);
