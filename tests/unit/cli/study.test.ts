@@ -9,6 +9,7 @@ import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSy
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { STUDY_OWN_SHIP } from '../io/study/studyFixtures';
 
 const SLOW = 120_000;
 const dir = mkdtempSync(join(tmpdir(), 'mts-study-'));
@@ -25,18 +26,7 @@ const scenario = {
     // with a lookout, so the events hold avoidance decisions too (merged as simulate merges them)
     avoidance: { rules: 'colreg' },
   },
-  ships: [
-    {
-      name: 'Own',
-      model: { type: 'nomoto', kPrime: 2, tPrime: 2 },
-      lengthM: 200,
-      breadthM: 32,
-      speedKn: 12,
-      rudder: { rateDegPerS: 2.5, maxDeg: 35 },
-      start: { latDeg: 6.0, lngDeg: 109.03, headingDeg: 0 },
-      rudderCommands: [],
-    },
-  ],
+  ships: [STUDY_OWN_SHIP],
 };
 const study = {
   version: 1,

@@ -1,23 +1,13 @@
 /** Study files: every problem named by its field; variants and seeds as the study gives them. */
 import { describe, expect, it } from 'vitest';
 import { loadStudy, runScenario, StudyError } from '../../../../src/io/study/studyFile';
+import { STUDY_OWN_SHIP } from './studyFixtures';
 
 const scenario = {
   version: 1,
   dtS: 0.5,
   traffic: { seed: 1, count: 12, area: { south: 6.0, west: 109.0, north: 6.06, east: 109.06 } },
-  ships: [
-    {
-      name: 'Own',
-      model: { type: 'nomoto', kPrime: 2, tPrime: 2 },
-      lengthM: 200,
-      breadthM: 32,
-      speedKn: 12,
-      rudder: { rateDegPerS: 2.5, maxDeg: 35 },
-      start: { latDeg: 6.0, lngDeg: 109.03, headingDeg: 0 },
-      rudderCommands: [],
-    },
-  ],
+  ships: [STUDY_OWN_SHIP],
 };
 const study = {
   version: 1,

@@ -4,22 +4,12 @@ import { describe, expect, it } from 'vitest';
 import { loadStudy } from '../../../../src/io/study/studyFile';
 import type { RunResult } from '../../../../src/io/study/studyRun';
 import { densityGeojson, runsCsv, summaryJson } from '../../../../src/io/study/studyOutputs';
+import { STUDY_OWN_SHIP } from './studyFixtures';
 
 const scenario = {
   version: 1,
   traffic: { seed: 1, count: 3, area: { south: 6.0, west: 109.0, north: 6.06, east: 109.06 } },
-  ships: [
-    {
-      name: 'Own',
-      model: { type: 'nomoto', kPrime: 2, tPrime: 2 },
-      lengthM: 200,
-      breadthM: 32,
-      speedKn: 12,
-      rudder: { rateDegPerS: 2.5, maxDeg: 35 },
-      start: { latDeg: 6.0, lngDeg: 109.03, headingDeg: 0 },
-      rudderCommands: [],
-    },
-  ],
+  ships: [STUDY_OWN_SHIP],
 };
 const study = loadStudy(
   new TextEncoder().encode(
