@@ -97,10 +97,10 @@ export function buildTrafficRows(
   return out;
 }
 
-/** The encounter monitor's kinematics from the columns (rows must be world indices 0…n−1). */
 /**
- * The encounter monitor's ShipKinematics from a frame record's SI columns (the running page): the
- * same numbers `ShipKinematics.readWorld` reads from the World, copied, nothing allocated per ship.
+ * The encounter monitor's ShipKinematics from a frame record's SI columns (the running page; rows
+ * are world indices 0…n−1): the same numbers `ShipKinematics.readWorld` reads from the World,
+ * copied, nothing allocated per ship.
  */
 export function kinematicsFromFrame(c: WorldColumns, kin: ShipKinematics): ShipKinematics {
   const n = c.count;
